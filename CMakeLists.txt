@@ -1,0 +1,75 @@
+cmake_minimum_required(VERSION 3.25)
+project(skidflow VERSION 0.1 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# All from Debian 12's packages (see README.md): no download at build time.
+find_package(Boost 1.74 REQUIRED)           # libboost-graph-dev (header-only part)
+find_package(nlohmann_json 3.11 REQUIRED)   # nlohmann-json3-dev
+find_package(CLI11 REQUIRED)                # libcli11-dev
+find_package(Catch2 2.13 REQUIRED)          # catch2
+
+set(SKIDFLOW_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+  -Wno-restrict)  # GCC 12 reports std::string concatenation falsely (GCC bug 105329)
+
+add_library(skidflow_engine STATIC
+  engine/error.cpp
+  engine/units.cpp
+  engine/json_file.cpp
+  engine/expression_functions.cpp
+  engine/expression_parser.cpp
+  engine/expression_dimension.cpp
+  engine/expression_program.cpp
+  engine/diagram.cpp
+  engine/case.cpp
+  engine/signal_table.cpp
+  engine/instance_scope.cpp
+  engine/linker.cpp
+  engine/model.cpp
+  engine/scheduler.cpp
+  engine/stepper.cpp
+  engine/rk4.cpp
+  engine/dopri5.cpp
+  engine/simulation.cpp
+  engine/output_files.cpp
+  engine/summary.cpp
+  engine/dot_export.cpp
+  blocks/block.cpp
+  blocks/registry.cpp
+  blocks/table_data.cpp
+  blocks/constant.cpp
+  blocks/clock.cpp
+  blocks/function.cpp
+  blocks/integrator.cpp
+  blocks/limited_integrator.cpp
+  blocks/lag.cpp
+  blocks/lookup_1d.cpp
+  blocks/lookup_2d.cpp
+  blocks/limiter.cpp
+  blocks/dead_zone.cpp
+  blocks/relay.cpp
+  blocks/switch.cpp
+  blocks/step.cpp
+  blocks/ramp.cpp
+)
+target_include_directories(skidflow_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(skidflow_engine PUBLIC nlohmann_json::nlohmann_json Boost::boost)
+target_compile_options(skidflow_engine PRIVATE ${SKIDFLOW_WARNINGS})
+
+add_executable(diagram_run tools/diagram_run.cpp)
+target_link_libraries(diagram_run PRIVATE skidflow_engine CLI11::CLI11)
+target_compile_options(diagram_run PRIVATE ${SKIDFLOW_WARNINGS})
+
+add_executable(diagram_dot tools/diagram_dot.cpp)
+target_link_libraries(diagram_dot PRIVATE skidflow_engine CLI11::CLI11)
+target_compile_options(diagram_dot PRIVATE ${SKIDFLOW_WARNINGS})
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

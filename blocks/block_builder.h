@@ -1,0 +1,62 @@
+// What a block factory may ask of the loader while it builds a block from its JSON: its
+// signals resolved to slots, expressions compiled, constant fields folded to internal units,
+// and problems reported with the block's file, JSON pointer and equation.
+//
+// The linker implements it (engine/linker.cpp); blocks see only this interface.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "blocks/block.h"
+#include "engine/expression.h"
+#include "engine/json_file.h"
+#include "engine/units.h"
+
+namespace skidflow {
+
+class BlockBuilder {
+ public:
+  virtual ~BlockBuilder() = default;
+
+  // The block's JSON object and a reader over it.
+  virtual ObjectReader& reader() = 0;
+  // Declares the type's own keys; any other key (beyond the common ones) is an error.
+  virtual void AllowKeys(const std::vector<std::string>& type_keys) = 0;
+  // The unit of the block's output signal.
+  virtual const Unit& output_unit() const = 0;
+
+  // The signal named by the string at `key`; adds it to the block's inputs and gives its unit
+  // (the unit its producer declares). Returns false
+  // (with a problem reported) if the key is missing or the name is unknown.
+  virtual bool AddInput(Block& block, const std::string& key, bool feedthrough,
+                        Unit* unit) = 0;
+  // The same for the signal name at index `index` of the array at `key`.
+  virtual bool AddInputAt(Block& block, const std::string& key, std::size_t index,
+                          bool feedthrough, Unit* unit) = 0;
+  // Parses the expression at `key`, resolves its names (parameters fold to constants,
+  // signals become inputs of the block, all feedthrough), checks its dimension against the
+  // output unit unless the block is marked unchecked, and folds constants. nullptr on error.
+  virtual std::unique_ptr<Expression> CompileExpression(Block& block, const std::string& key) = 0;
+  // A constant field: a JSON number is a value in `number_unit`; a string is an expression
+  // of parameters whose dimension must be `number_unit`'s. Missing: `fallback` if the key is
+  // optional, else a problem. Returns the value in internal units.
+  virtual double Constant(const std::string& key, const Unit& number_unit, bool required,
+                          double fallback) = 0;
+  // A unit string at `key` (or inside the object at `key`); the dimensionless unit on error.
+  virtual Unit UnitAt(const std::string& pointer_suffix, const Json& value) = 0;
+  // Reports a problem at `key` of the block ("" for the block itself).
+  virtual void Problem(const std::string& key, const std::string& message) = 0;
+
+  // Marks the block built: fills its info and output slot.
+  virtual void Finish(Block& block) = 0;
+
+ protected:
+  // Blocks' inputs are protected; builders may append.
+  static void AppendInput(Block& block, Block::Input input) { block.inputs_.push_back(input); }
+  static void SetOutput(Block& block, int slot) { block.output_slot_ = slot; }
+  static void SetInfo(Block& block, BlockInfo info) { block.info_ = std::move(info); }
+};
+
+}  // namespace skidflow

@@ -1,0 +1,25 @@
+#include "blocks/clock.h"
+
+namespace skidflow {
+
+namespace {
+class ClockBlock : public Block {
+ public:
+  void CalcOutput(const EvalContext& c) const override { c.y[output_slot_] = c.t; }
+};
+}  // namespace
+
+std::unique_ptr<Block> MakeClockBlock(BlockBuilder& builder) {
+  builder.AllowKeys({});
+  if (builder.output_unit().dimension != Dimension::Time())
+    builder.Problem("unit", "a clock's output is a time, but its unit is " +
+                                builder.output_unit().dimension.ToString());
+  else if (builder.output_unit().factor != 1.0)
+    builder.Problem("unit", "a clock's output must be in s, the internal time unit");
+  auto block = std::make_unique<ClockBlock>();
+  builder.Finish(*block);
+  block->mutable_info().label = "T";
+  return block;
+}
+
+}  // namespace skidflow

@@ -1,0 +1,81 @@
+#include "blocks/limited_integrator.h"
+
+namespace skidflow {
+
+namespace {
+class LimitedIntegratorBlock : public Block {
+ public:
+  LimitedIntegratorBlock(double initial, double lower, double upper)
+      : initial_(initial), lower_(lower), upper_(upper) {}
+  int num_states() const override { return 1; }
+  bool draws_as_integrator() const override { return true; }
+
+  void CalcOutput(const EvalContext& c) const override {
+    double x = c.x[state_index_];
+    c.y[output_slot_] = x < lower_ ? lower_ : (x > upper_ ? upper_ : x);
+  }
+  void CalcDerivative(const EvalContext& c) const override {
+    double u = c.y[inputs_[0].slot];
+    bool gated = (mode_ == Mode::kUpper && u > 0.0) || (mode_ == Mode::kLower && u < 0.0);
+    c.xdot[state_index_] = gated ? 0.0 : u;
+  }
+  void InitialState(double* x) const override { x[0] = initial_; }
+  bool SetInitialValue(double value) override {
+    initial_ = value;
+    return true;
+  }
+  void ResetMode(double /*t*/) override {
+    mode_ = initial_ >= upper_ ? Mode::kUpper : (initial_ <= lower_ ? Mode::kLower : Mode::kFree);
+  }
+
+  // Takes a limit when the state has reached it and the input pushes outward; releases it
+  // when the input turns back. A state that overshot inside the last step is put back on
+  // the limit it crossed.
+  bool UpdateMode(double /*t*/, double* x, const double* y) override {
+    double& state = x[state_index_];
+    double u = y[inputs_[0].slot];
+    Mode before = mode_;
+    double state_before = state;
+    if (state >= upper_) {
+      state = upper_;
+      mode_ = u > 0.0 ? Mode::kUpper : Mode::kFree;
+    } else if (state <= lower_) {
+      state = lower_;
+      mode_ = u < 0.0 ? Mode::kLower : Mode::kFree;
+    } else {
+      mode_ = Mode::kFree;
+    }
+    return mode_ != before || state != state_before;
+  }
+
+ private:
+  enum class Mode { kFree, kLower, kUpper };
+  double initial_, lower_, upper_;
+  Mode mode_ = Mode::kFree;
+};
+}  // namespace
+
+std::unique_ptr<Block> MakeLimitedIntegratorBlock(BlockBuilder& builder) {
+  builder.AllowKeys({"in", "initial", "lower", "upper"});
+  const Unit& unit = builder.output_unit();
+  double initial = builder.Constant("initial", unit, false, 0.0);
+  double lower = builder.Constant("lower", unit, true, 0.0);
+  double upper = builder.Constant("upper", unit, true, 0.0);
+  if (!(lower < upper))
+    builder.Problem("upper", "the upper limit must be above the lower limit");
+  else if (initial < lower || initial > upper)
+    builder.Problem("initial", "the initial value lies outside [lower, upper]");
+  auto block = std::make_unique<LimitedIntegratorBlock>(initial, lower, upper);
+  Unit in_unit;
+  if (builder.AddInput(*block, "in", false, &in_unit) &&
+      in_unit.dimension * Dimension::Time() != unit.dimension)
+    builder.Problem("in", "integrating " + in_unit.dimension.ToString() + " over time gives " +
+                              (in_unit.dimension * Dimension::Time()).ToString() +
+                              ", but the output is declared " + unit.dimension.ToString());
+  builder.Finish(*block);
+  block->mutable_info().label = "[" + FormatNumber(unit.FromInternal(lower)) + ", " +
+                                FormatNumber(unit.FromInternal(upper)) + "] " + unit.text;
+  return block;
+}
+
+}  // namespace skidflow

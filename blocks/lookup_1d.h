@@ -1,0 +1,13 @@
+// Block type "lookup_1d". Linear interpolation in a table of one variable, with an explicit end behaviour ("ends": "clamp" or "extrapolate").
+#pragma once
+
+#include <memory>
+
+#include "blocks/block.h"
+#include "blocks/block_builder.h"
+
+namespace skidflow {
+
+std::unique_ptr<Block> MakeLookup1dBlock(BlockBuilder& builder);
+
+}  // namespace skidflow

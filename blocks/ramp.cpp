@@ -1,0 +1,42 @@
+#include "blocks/ramp.h"
+
+namespace skidflow {
+
+namespace {
+class RampBlock : public Block {
+ public:
+  RampBlock(double start, double duration, double from, double to)
+      : start_(start), duration_(duration), from_(from), to_(to) {}
+  void CalcOutput(const EvalContext& c) const override {
+    double s = (c.t - start_) / duration_;
+    s = s < 0.0 ? 0.0 : (s > 1.0 ? 1.0 : s);
+    c.y[output_slot_] = from_ + (to_ - from_) * s;
+  }
+  // The ramp is continuous; its corners are breakpoints so that no step straddles them.
+  double NextBreakpoint(double t) const override {
+    if (t < start_) return start_;
+    if (t < start_ + duration_) return start_ + duration_;
+    return std::numeric_limits<double>::infinity();
+  }
+
+ private:
+  double start_, duration_, from_, to_;
+};
+}  // namespace
+
+std::unique_ptr<Block> MakeRampBlock(BlockBuilder& builder) {
+  builder.AllowKeys({"start_time", "duration", "from", "to"});
+  const Unit& unit = builder.output_unit();
+  const Unit seconds = ParseUnit("s");
+  double start = builder.Constant("start_time", seconds, false, 0.0);
+  double duration = builder.Constant("duration", seconds, true, 1.0);
+  if (!(duration > 0.0)) builder.Problem("duration", "the ramp's duration must be positive");
+  double from = builder.Constant("from", unit, true, 0.0);
+  double to = builder.Constant("to", unit, true, 0.0);
+  auto block = std::make_unique<RampBlock>(start, duration > 0.0 ? duration : 1.0, from, to);
+  builder.Finish(*block);
+  block->mutable_info().label = "ramp over " + FormatNumber(duration) + " s";
+  return block;
+}
+
+}  // namespace skidflow

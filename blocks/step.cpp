@@ -1,0 +1,40 @@
+#include "blocks/step.h"
+
+namespace skidflow {
+
+namespace {
+class StepBlock : public Block {
+ public:
+  StepBlock(double time, double before, double after) : time_(time), before_(before), after_(after) {}
+  void CalcOutput(const EvalContext& c) const override {
+    c.y[output_slot_] = stepped_ ? after_ : before_;
+  }
+  void ResetMode(double t) override { stepped_ = t >= time_; }
+  bool UpdateMode(double t, double* /*x*/, const double* /*y*/) override {
+    bool before = stepped_;
+    stepped_ = t >= time_;
+    return stepped_ != before;
+  }
+  double NextBreakpoint(double t) const override {
+    return t < time_ ? time_ : std::numeric_limits<double>::infinity();
+  }
+
+ private:
+  double time_, before_, after_;
+  bool stepped_ = false;
+};
+}  // namespace
+
+std::unique_ptr<Block> MakeStepBlock(BlockBuilder& builder) {
+  builder.AllowKeys({"time", "before", "after"});
+  const Unit& unit = builder.output_unit();
+  double time = builder.Constant("time", ParseUnit("s"), true, 0.0);
+  double before = builder.Constant("before", unit, true, 0.0);
+  double after = builder.Constant("after", unit, true, 0.0);
+  auto block = std::make_unique<StepBlock>(time, before, after);
+  builder.Finish(*block);
+  block->mutable_info().label = "step at " + FormatNumber(time) + " s";
+  return block;
+}
+
+}  // namespace skidflow

@@ -1,0 +1,75 @@
+// A case: a total system (the report's Figures 64-66) as read from cases/*.json.
+//
+//   { "name": "...", "title": "...", "notes": "...",
+//     "modules": [ {"instance": "brake", "diagram": "../diagrams/brake.json",
+//                   "bind": {"PB": "PB_LEFT"}, "parameters": {"CB1": 6.2e5}} ],
+//     "parameters": {"brake.CB1": {"value": 6.2e5, "unit": "lbf/in"}},
+//     "initial": {"brake.XP": 0.0},
+//     "run": {"solver": "dopri5", "rtol": 1e-6, "atol": 1e-9, "max_step": 0.01,
+//             "dt": 1e-4, "t_end": 10, "stop": "VF <= 1[ft/s]"},
+//     "record": {"signals": ["VF", "brake.XP"], "interval": 0.01} }
+//
+// Diagram paths are relative to the case file. An instance's interface signals bind to global
+// names (by default their own names); its internal signals are prefixed "instance.".
+// Parameter values: a number (in the parameter's declared unit) or {"value", "unit"}.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/json_file.h"
+
+namespace skidflow {
+
+struct ValueOverride {
+  std::string name;  // "instance.PARAM", or "PARAM" where only one instance has it
+  Json value;        // number, or {"value": number, "unit": "..."}
+  Location where;
+};
+
+struct ModuleInstance {
+  std::string name;
+  std::string diagram_path;  // resolved against the case file's folder
+  std::vector<std::pair<std::string, std::string>> bind;  // interface name -> global name
+  std::vector<ValueOverride> parameters;                  // names without the instance prefix
+  Location where;
+};
+
+struct RunSettings {
+  std::string solver = "dopri5";  // "rk4" or "dopri5"
+  double t_start = 0.0;
+  double t_end = 1.0;
+  double dt = 0.0;        // rk4: the step; dopri5: the first step (0: chosen automatically)
+  double rtol = 1e-6;
+  double atol = 1e-9;
+  double max_step = 0.0;  // dopri5: 0 means no limit
+  std::string stop;       // expression over global signals, true to stop; "" for none
+  Location stop_where;
+};
+
+struct RecordSettings {
+  std::vector<std::string> signals;  // empty: every interface signal of every module
+  double interval = 0.0;             // 0: every accepted step
+  Location where;
+};
+
+struct Case {
+  std::string path, name, title;
+  std::vector<ModuleInstance> modules;
+  std::vector<ValueOverride> parameters;  // "instance.PARAM"
+  std::vector<ValueOverride> initial;     // global signal name of a stateful block's output
+  RunSettings run;
+  RecordSettings record;
+};
+
+Case LoadCase(const std::string& path);
+Case ParseCase(const Json& json, const std::string& path);
+
+// A case of one diagram, for running or drawing a diagram alone (instance name "").
+Case SingleDiagramCase(const std::string& diagram_path);
+
+// Reads a --set argument "NAME=VALUE" or "NAME=VALUE UNIT" into an override.
+ValueOverride ParseSetArgument(const std::string& text);
+
+}  // namespace skidflow

@@ -1,0 +1,186 @@
+#include "engine/simulation.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "engine/error.h"
+
+namespace skidflow {
+
+class Simulation::System : public OdeSystem {
+ public:
+  explicit System(Model& model) : model_(model) {}
+  int size() const override { return model_.num_states(); }
+  void Derivative(double t, const double* x, double* xdot) override { model_.Evaluate(t, x, xdot); }
+
+ private:
+  Model& model_;
+};
+
+Simulation::Simulation(Model& model, const RunSettings& run, const RecordSettings& record)
+    : model_(model), run_(run), record_(record) {
+  Diagnostics d;
+  if (record_.signals.empty()) {
+    for (int i = 0; i < model_.num_signals(); ++i)
+      if (model_.signals()[i].interface) record_slots_.push_back(i);
+  } else {
+    for (std::size_t i = 0; i < record_.signals.size(); ++i) {
+      int slot = model_.FindSignal(record_.signals[i]);
+      Location at = record_.where;
+      at.pointer += "/signals/" + std::to_string(i);
+      if (slot < 0) d.Add(at, "no signal '" + record_.signals[i] + "' to record");
+      else record_slots_.push_back(slot);
+    }
+  }
+  if (!run_.stop.empty()) {
+    try {
+      Expression expr(run_.stop);
+      std::vector<std::string> unknown = expr.Resolve([&](const std::string& name) -> std::optional<Expression::Binding> {
+        int slot = model_.FindSignal(name);
+        if (slot < 0) return std::nullopt;
+        return Expression::Binding{true, 0.0, slot, model_.signals()[slot].unit.dimension};
+      });
+      for (const std::string& n : unknown) d.Add(run_.stop_where, "the stop condition names '" + n + "', which is no signal of the case");
+      if (unknown.empty()) {
+        DimensionInfo dim = expr.InferDimension();
+        if (!dim.any && !dim.dimension.dimensionless())
+          d.Add(run_.stop_where, "the stop condition '" + run_.stop + "' has dimension " + dim.dimension.ToString() +
+                                     "; it must be a comparison such as VF <= 1[ft/s]");
+        expr.FoldConstants();
+        stop_ = ExpressionProgram(expr);
+        has_stop_ = true;
+      }
+    } catch (const std::invalid_argument& e) {  // syntax or dimension
+      d.Add(run_.stop_where, e.what());
+    }
+  }
+  d.ThrowIfAny();
+}
+
+void Simulation::Record(double t, const double* y, Recording& recording) const {
+  std::vector<double> row;
+  row.reserve(record_slots_.size() + 1);
+  row.push_back(t);
+  for (int slot : record_slots_) row.push_back(model_.signals()[slot].unit.FromInternal(y[slot]));
+  recording.rows.push_back(std::move(row));
+}
+
+void Simulation::Check(double t, const double* x, const double* f) {
+  const int n = model_.num_states();
+  bool finite = true;
+  for (int i = 0; i < n && finite; ++i) finite = std::isfinite(x[i]) && std::isfinite(f[i]);
+  const double* y = model_.y();
+  for (int i = 0; i < model_.num_signals() && finite; ++i) finite = std::isfinite(y[i]);
+  if (finite) return;
+  std::string why = model_.DiagnoseNonFinite(t, x);
+  throw SimulationError(t, why.empty() ? "a value became non-finite" : why);
+}
+
+void Simulation::Interpolate(double t, double t0, double t1, double* out) const {
+  const double h = t1 - t0;
+  const double s = (t - t0) / h;
+  const double h00 = (1 + 2 * s) * (1 - s) * (1 - s), h10 = s * (1 - s) * (1 - s);
+  const double h01 = s * s * (3 - 2 * s), h11 = s * s * (s - 1);
+  for (std::size_t i = 0; i < x0_.size(); ++i)
+    out[i] = h00 * x0_[i] + h10 * h * f0_[i] + h01 * x1_[i] + h11 * h * f1_[i];
+}
+
+RunResult Simulation::Run() {
+  auto wall_start = std::chrono::steady_clock::now();
+  RunResult result;
+  Recording& rec = result.recording;
+  rec.names.push_back("t");
+  rec.units.push_back(ParseUnit("s"));
+  for (int slot : record_slots_) {
+    rec.names.push_back(model_.signals()[slot].name);
+    rec.units.push_back(model_.signals()[slot].unit);
+  }
+  const int n = model_.num_states();
+  System system(model_);
+  StepperSettings settings{run_.solver, run_.dt, run_.rtol, run_.atol, run_.max_step};
+  std::unique_ptr<Stepper> stepper = MakeStepper(settings, n);
+
+  double t = run_.t_start;
+  std::vector<double> x(n), f(n);
+  x0_.resize(n); f0_.resize(n); x1_.resize(n); f1_.resize(n); scratch_x_.resize(n); scratch_f_.resize(n);
+  std::vector<double> y1(model_.num_signals());
+  model_.InitialState(x.data());
+  model_.ResetModes(t);
+  model_.Evaluate(t, x.data(), f.data());
+  if (model_.UpdateModes(t, x.data())) model_.Evaluate(t, x.data(), f.data());
+  Check(t, x.data(), f.data());
+  Record(t, model_.y(), rec);
+  const double interval = record_.interval;
+  long next_record = 1;
+  result.stop_reason = "end time";
+  if (StopHolds(model_.y())) {
+    result.stop_reason = "stop condition '" + run_.stop + "' holds at the start";
+    result.t_final = t;
+  }
+  while (result.stop_reason == "end time" && t < run_.t_end) {
+    double t_limit = std::min(run_.t_end, model_.NextBreakpoint(t));
+    x0_ = x;
+    f0_ = f;
+    const double t0 = t;
+    stepper->Step(system, t, x, f, t_limit);
+    Check(t, x.data(), f.data());
+    x1_ = x;
+    f1_ = f;
+    std::copy(model_.y(), model_.y() + model_.num_signals(), y1.begin());
+    double t_end_of_step = t;
+    bool stopping = StopHolds(y1.data());
+    if (stopping) {
+      // Bisect on the interpolant for the first instant the condition holds.
+      double lo = t0, hi = t;
+      for (int k = 0; k < 60 && hi - lo > 1e-12 * std::max(1.0, std::abs(hi)); ++k) {
+        double mid = 0.5 * (lo + hi);
+        Interpolate(mid, t0, t, scratch_x_.data());
+        model_.Evaluate(mid, scratch_x_.data(), scratch_f_.data());
+        ++result.output_evaluations;
+        (StopHolds(model_.y()) ? hi : lo) = mid;
+      }
+      t_end_of_step = hi;
+      result.stop_reason = "stop condition '" + run_.stop + "'";
+    }
+    // Recorded points inside the step, from the interpolant.
+    while (interval > 0.0) {
+      double tr = run_.t_start + static_cast<double>(next_record) * interval;
+      if (tr > t_end_of_step * (1 + 1e-12) + 1e-15) break;
+      if (tr >= t_end_of_step) break;  // the step's end is recorded below
+      Interpolate(tr, t0, t, scratch_x_.data());
+      model_.Evaluate(tr, scratch_x_.data(), scratch_f_.data());
+      ++result.output_evaluations;
+      Record(tr, model_.y(), rec);
+      ++next_record;
+    }
+    if (stopping) {
+      Interpolate(t_end_of_step, t0, t, x.data());
+      model_.Evaluate(t_end_of_step, x.data(), f.data());
+      ++result.output_evaluations;
+      t = t_end_of_step;
+      Record(t, model_.y(), rec);
+      result.t_final = t;
+      break;
+    }
+    bool on_record_time = interval > 0.0 &&
+        std::abs(run_.t_start + static_cast<double>(next_record) * interval - t) <= 1e-9 * interval;
+    if (interval == 0.0 || on_record_time || t >= run_.t_end) {
+      Record(t, y1.data(), rec);
+      if (on_record_time) ++next_record;
+    }
+    std::copy(y1.begin(), y1.end(), model_.mutable_y());
+    if (model_.UpdateModes(t, x.data())) {
+      model_.Evaluate(t, x.data(), f.data());
+      stepper->Restart();
+      Check(t, x.data(), f.data());
+    }
+    result.t_final = t;
+  }
+  result.stats = stepper->stats();
+  result.final_state = x;
+  result.final_signals.assign(model_.y(), model_.y() + model_.num_signals());
+  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return result;
+}
+
+}  // namespace skidflow

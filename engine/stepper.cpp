@@ -1,0 +1,19 @@
+#include "engine/stepper.h"
+
+#include <stdexcept>
+
+#include "engine/dopri5.h"
+#include "engine/rk4.h"
+
+namespace skidflow {
+
+std::unique_ptr<Stepper> MakeStepper(const StepperSettings& settings, int size) {
+  if (settings.solver == "rk4") {
+    if (!(settings.dt > 0.0)) throw std::invalid_argument("the rk4 solver needs a positive step dt");
+    return std::make_unique<Rk4Stepper>(settings.dt, size);
+  }
+  if (settings.solver == "dopri5") return std::make_unique<Dopri5Stepper>(settings, size);
+  throw std::invalid_argument("unknown solver '" + settings.solver + "' (known: rk4, dopri5)");
+}
+
+}  // namespace skidflow

@@ -1,0 +1,53 @@
+// Time steppers for dx/dt = f(t, x): fixed-step classical RK4 and adaptive Dormand-Prince
+// 5(4). A stepper advances the state by one accepted step; the simulation (simulation.h)
+// handles modes, breakpoints, recording and the stop condition between steps.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace skidflow {
+
+class OdeSystem {
+ public:
+  virtual ~OdeSystem() = default;
+  virtual int size() const = 0;
+  virtual void Derivative(double t, const double* x, double* xdot) = 0;
+};
+
+struct StepperStats {
+  long steps = 0;        // accepted
+  long rejected = 0;     // adaptive steps refused by the error control
+  long evaluations = 0;  // calls of f
+};
+
+class Stepper {
+ public:
+  virtual ~Stepper() = default;
+  // Advances (t, x) by one accepted step that ends at `t_limit` at the latest (landing on it
+  // exactly when it is reached), given f = f(t, x). On return
+  // t, x and f hold the new point, and f was the last evaluation made (so any values the
+  // system computes along with f belong to the new point). Throws SimulationError if the step
+  // size underflows or the error control cannot be met.
+  virtual void Step(OdeSystem& system, double& t, std::vector<double>& x,
+                    std::vector<double>& f, double t_limit) = 0;
+  // Forget step-size history after a discontinuity (a mode change).
+  virtual void Restart() {}
+  const StepperStats& stats() const { return stats_; }
+
+ protected:
+  StepperStats stats_;
+};
+
+struct StepperSettings {
+  std::string solver = "dopri5";
+  double dt = 0.0;       // rk4: the step; dopri5: the first step (0: automatic)
+  double rtol = 1e-6, atol = 1e-9;
+  double max_step = 0.0;  // 0: unlimited
+};
+
+// Throws std::invalid_argument for an unknown solver name.
+std::unique_ptr<Stepper> MakeStepper(const StepperSettings& settings, int size);
+
+}  // namespace skidflow

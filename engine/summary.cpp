@@ -1,0 +1,54 @@
+#include "engine/summary.h"
+
+namespace skidflow {
+
+Json RunSummaryJson(const Model& model, const Case& the_case, const RunResult& result) {
+  Json s;
+  s["case"] = the_case.name;
+  s["solver"] = the_case.run.solver;
+  s["t_final_s"] = result.t_final;
+  s["stop_reason"] = result.stop_reason;
+  s["steps"] = result.stats.steps;
+  s["rejected_steps"] = result.stats.rejected;
+  s["derivative_evaluations"] = result.stats.evaluations;
+  s["output_evaluations"] = result.output_evaluations;
+  s["wall_time_s"] = result.wall_seconds;
+  s["real_time_factor"] = result.wall_seconds > 0 ? (result.t_final - the_case.run.t_start) / result.wall_seconds : 0.0;
+  Json finals = Json::object();
+  const Recording& r = result.recording;
+  for (std::size_t i = 1; i < r.names.size(); ++i) {
+    int slot = model.FindSignal(r.names[i]);
+    const Unit& u = r.units[i];
+    finals[r.names[i]] = {{"value", u.FromInternal(result.final_signals[slot])}, {"unit", u.text}};
+  }
+  s["final_values"] = finals;
+  return s;
+}
+
+std::string RunSummaryText(const Json& s) {
+  std::string out;
+  out += "case " + s["case"].get<std::string>() + " (" + s["solver"].get<std::string>() + ")\n";
+  out += "  stopped at t = " + FormatNumber(s["t_final_s"].get<double>(), 8) + " s: " +
+         s["stop_reason"].get<std::string>() + "\n";
+  out += "  steps " + std::to_string(s["steps"].get<long>()) + ", rejected " +
+         std::to_string(s["rejected_steps"].get<long>()) + ", derivative evaluations " +
+         std::to_string(s["derivative_evaluations"].get<long>()) + " (+" +
+         std::to_string(s["output_evaluations"].get<long>()) + " for output)\n";
+  out += "  wall time " + FormatNumber(s["wall_time_s"].get<double>(), 4) + " s, real-time factor " +
+         FormatNumber(s["real_time_factor"].get<double>(), 4) + "\n";
+  out += "  final values:\n";
+  for (auto it = s["final_values"].begin(); it != s["final_values"].end(); ++it)
+    out += "    " + it.key() + " = " + FormatNumber(it.value()["value"].get<double>(), 8) + " " +
+           it.value()["unit"].get<std::string>() + "\n";
+  return out;
+}
+
+std::string UncheckedBlocksText(const Model& model) {
+  std::string out;
+  for (const auto& b : model.blocks())
+    if (!b->info().unchecked.empty())
+      out += "  " + Model::Describe(*b) + ": " + b->info().unchecked + "\n";
+  return out.empty() ? "" : "blocks not dimensionally checked:\n" + out;
+}
+
+}  // namespace skidflow

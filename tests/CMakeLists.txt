@@ -1,0 +1,27 @@
+include(Catch)
+
+add_library(skidflow_test_main STATIC test_main.cpp test_support.cpp)
+target_link_libraries(skidflow_test_main PUBLIC skidflow_engine Catch2::Catch2)
+target_compile_definitions(skidflow_test_main PUBLIC
+  SKIDFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SKIDFLOW_DIAGRAM_RUN="$<TARGET_FILE:diagram_run>"
+  SKIDFLOW_DIAGRAM_DOT="$<TARGET_FILE:diagram_dot>")
+
+add_executable(skidflow_tests
+  engine/units_test.cpp
+  engine/expression_test.cpp
+  engine/dimension_test.cpp
+  engine/scheduler_test.cpp
+  engine/solver_test.cpp
+  engine/bad_input_test.cpp
+  engine/case_test.cpp
+  blocks/sources_test.cpp
+  blocks/function_test.cpp
+  blocks/integrators_test.cpp
+  blocks/lookup_test.cpp
+  blocks/nonlinear_test.cpp
+  tools/cli_test.cpp
+)
+target_link_libraries(skidflow_tests PRIVATE skidflow_test_main)
+add_dependencies(skidflow_tests diagram_run diagram_dot)
+catch_discover_tests(skidflow_tests)

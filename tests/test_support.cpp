@@ -1,0 +1,94 @@
+#include "tests/test_support.h"
+
+#include <atomic>
+#include <catch2/catch.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "engine/error.h"
+
+namespace skidflow::test {
+
+namespace {
+std::filesystem::path TempFolder() {
+  static const std::filesystem::path folder = [] {
+    std::filesystem::path p = std::filesystem::temp_directory_path() /
+                              ("skidflow_tests_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(p);
+    return p;
+  }();
+  return folder;
+}
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+}  // namespace
+
+std::string WriteTemp(const std::string& name, const std::string& content) {
+  static std::atomic<int> counter{0};
+  std::filesystem::path dir = TempFolder() / std::to_string(counter++);
+  std::filesystem::create_directories(dir);
+  std::filesystem::path p = dir / name;
+  std::ofstream(p) << content;
+  return p.string();
+}
+
+std::string SourcePath(const std::string& relative) { return std::string(SKIDFLOW_SOURCE_DIR) + "/" + relative; }
+
+Model LinkDiagramText(const std::string& json, bool open_inputs) {
+  LinkOptions options;
+  options.open_inputs = open_inputs;
+  return Link(SingleDiagramCase(WriteTemp("diagram.json", json)), options);
+}
+
+std::string LinkErrorOf(const std::string& json, bool open_inputs) {
+  try {
+    LinkDiagramText(json, open_inputs);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+RunResult RunDiagramText(const std::string& json, const RunSettings& run, const RecordSettings& record) {
+  Model model = LinkDiagramText(json, false);
+  Simulation simulation(model, run, record);
+  return simulation.Run();
+}
+
+const Block& BlockById(const Model& model, const std::string& id) {
+  for (const auto& b : model.blocks())
+    if (b->info().id == id) return *b;
+  FAIL("no block " << id);
+  throw std::logic_error("unreachable");
+}
+
+std::vector<double> Column(const RunResult& result, const std::string& signal) {
+  const Recording& r = result.recording;
+  for (std::size_t i = 0; i < r.names.size(); ++i)
+    if (r.names[i] == signal) {
+      std::vector<double> column;
+      for (const auto& row : r.rows) column.push_back(row[i]);
+      return column;
+    }
+  FAIL("signal " << signal << " was not recorded");
+  return {};
+}
+
+double FinalValue(const RunResult& result, const std::string& signal) { return Column(result, signal).back(); }
+
+CommandResult RunCommand(const std::string& command) {
+  std::string out = WriteTemp("stdout.txt", ""), err = WriteTemp("stderr.txt", "");
+  int status = std::system((command + " >" + out + " 2>" + err).c_str());
+  int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return CommandResult{code, ReadFile(out), ReadFile(err)};
+}
+
+}  // namespace skidflow::test

@@ -1,0 +1,40 @@
+// Helpers shared by the tests: diagrams written from text to temporary files, linked and run.
+#pragma once
+
+#include <string>
+
+#include "engine/case.h"
+#include "engine/linker.h"
+#include "engine/model.h"
+#include "engine/simulation.h"
+
+namespace skidflow::test {
+
+// Writes `content` to a fresh file named `name` in the tests' temporary folder; returns its path.
+std::string WriteTemp(const std::string& name, const std::string& content);
+// The repository's root folder.
+std::string SourcePath(const std::string& relative);
+
+// Links a diagram given as JSON text, alone; with open inputs, its interface inputs are
+// external signals the test sets.
+Model LinkDiagramText(const std::string& json, bool open_inputs = true);
+// The message of the InputError that linking the diagram raises ("" if it links).
+std::string LinkErrorOf(const std::string& json, bool open_inputs = true);
+// Runs a diagram alone (it must have no open inputs) with these settings.
+RunResult RunDiagramText(const std::string& json, const RunSettings& run, const RecordSettings& record = {});
+
+// A block by id, or fails the test.
+const Block& BlockById(const Model& model, const std::string& id);
+// The value of a recorded column at the last row.
+double FinalValue(const RunResult& result, const std::string& signal);
+// The column of a recorded signal.
+std::vector<double> Column(const RunResult& result, const std::string& signal);
+
+struct CommandResult {
+  int status;
+  std::string out, err;
+};
+// Runs a shell command, capturing stdout and stderr.
+CommandResult RunCommand(const std::string& command);
+
+}  // namespace skidflow::test

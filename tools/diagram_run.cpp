@@ -1,0 +1,67 @@
+// diagram_run: runs a case and writes what it recorded.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <iostream>
+
+#include "engine/case.h"
+#include "engine/linker.h"
+#include "engine/output_files.h"
+#include "engine/simulation.h"
+#include "engine/summary.h"
+
+using namespace skidflow;
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "Runs a skidflow case (cases/*.json): links its module diagrams, integrates to the end "
+      "time or the stop condition, writes the recorded signals as CSV and prints a summary.\n"
+      "Exit status 0 on success; on any error, a message on stderr, exit status 1 (2 for bad "
+      "command-line use), and no output file is left half-written."};
+  std::string case_path, out_path, summary_path, solver;
+  std::vector<std::string> sets;
+  double dt = 0.0, t_end = 0.0;
+  app.add_option("case", case_path, "the case JSON file")->required();
+  app.add_option("--set", sets,
+                 "override a parameter: NAME=VALUE in its declared unit, or NAME=VALUE UNIT; NAME "
+                 "is instance.PARAM, or PARAM where one instance has it (repeatable)");
+  app.add_option("--out", out_path, "write the recorded signals to this CSV file");
+  app.add_option("--summary", summary_path, "write the summary as JSON to this file");
+  app.add_option("--solver", solver, "override the case's solver: rk4 or dopri5");
+  app.add_option("--dt", dt, "override the step (rk4) or first step (dopri5), s");
+  app.add_option("--t-end", t_end, "override the end time, s");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  try {
+    Case c = LoadCase(case_path);
+    if (!solver.empty()) {
+      if (solver != "rk4" && solver != "dopri5")
+        throw InputError({Problem{Location{"--solver", "", "", ""}, "expected rk4 or dopri5, got " + solver}});
+      c.run.solver = solver;
+    }
+    if (dt < 0.0 || t_end < 0.0)
+      throw InputError({Problem{Location{"command line", "", "", ""}, "--dt and --t-end must be positive"}});
+    if (dt > 0.0) c.run.dt = dt;
+    if (t_end > 0.0) c.run.t_end = t_end;
+    if (c.run.solver == "rk4" && !(c.run.dt > 0.0))
+      throw InputError({Problem{Location{case_path, "/run/dt", "", ""}, "the rk4 solver needs a step dt (or --dt)"}});
+    LinkOptions options;
+    for (const std::string& s : sets) options.overrides.push_back(ParseSetArgument(s));
+    Model model = Link(c, options);
+    std::string unchecked = UncheckedBlocksText(model);
+    if (!unchecked.empty()) std::cout << unchecked;
+    Simulation simulation(model, c.run, c.record);
+    RunResult result = simulation.Run();
+    Json summary = RunSummaryJson(model, c, result);
+    if (!out_path.empty()) WriteFileAtomically(out_path, RecordingToCsv(result.recording));
+    if (!summary_path.empty()) WriteFileAtomically(summary_path, summary.dump(2) + "\n");
+    std::cout << RunSummaryText(summary);
+    if (!out_path.empty()) std::cout << "  recorded " << result.recording.rows.size() << " rows to " << out_path << "\n";
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "diagram_run: " << e.what() << "\n";
+    return 1;
+  }
+}
