@@ -49,7 +49,7 @@ struct RunSettings {
 };
 
 struct RecordSettings {
-  std::vector<std::string> signals;  // empty: every interface signal of every module
+  std::vector<std::string> signals;  // empty: every interface signal (every signal if none)
   double interval = 0.0;             // 0: every accepted step
   Location where;
 };

@@ -79,7 +79,7 @@ void Dopri5Stepper::Step(OdeSystem& system, double& t, std::vector<double>& x,
   bool rejected_before = false;
   for (;;) {
     double h = std::min(h_, h_max);
-    bool to_limit = h >= t_limit - t;
+    bool to_limit = h * (1.0 + 1e-6) >= t_limit - t;  // no sliver steps from rounding in t
     if (to_limit) h = t_limit - t;
     if (h <= 16.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(t)))
       throw SimulationError(t, "dopri5: the step size fell to " + FormatNumber(h) +

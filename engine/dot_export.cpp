@@ -25,6 +25,13 @@ std::string Shorten(const std::string& s, std::size_t max) {
   return s.size() <= max ? s : s.substr(0, max - 3) + "...";
 }
 
+// Inside its own cluster a signal is shown by its diagram-local name.
+std::string Local(const std::string& instance, const std::string& name) {
+  std::string prefix = instance + ".";
+  if (!instance.empty() && name.compare(0, prefix.size(), prefix) == 0) return name.substr(prefix.size());
+  return name;
+}
+
 }  // namespace
 
 std::string ModelToDot(const Model& model, const std::string& title) {
@@ -42,16 +49,16 @@ std::string ModelToDot(const Model& model, const std::string& title) {
            "\\n" + Escape(inst.source) + "\";\n";
     for (int i : by_instance[inst.name]) {
       const BlockInfo& info = blocks[i]->info();
-      std::string label;
+      std::string output = Local(inst.name, info.output);
       if (blocks[i]->draws_as_integrator()) {
-        label = info.output;
         out += "    " + BlockNode(i) + " [shape=triangle, orientation=270, label=\"" + Escape(info.id) + "\\n" +
-               Escape(label) + "\"];\n";
+               Escape(output) + "\"];\n";
       } else {
-        label = info.output + (info.type == "function" ? " = " + Shorten(info.label, 48) : "\\n" + info.type + " " + info.label);
+        std::string label = info.type == "function"
+                                ? Escape(output + " = " + Shorten(info.label, 48))
+                                : Escape(output) + "\\n" + Escape(info.type + " " + info.label);
         std::string style = info.provenance == "reconstructed" ? ", style=\"rounded\"" : "";
-        out += "    " + BlockNode(i) + " [shape=box" + style + ", label=\"" + Escape(info.eq) + "\\n" +
-               Escape(label) + "\"];\n";
+        out += "    " + BlockNode(i) + " [shape=box" + style + ", label=\"" + Escape(info.eq) + "\\n" + label + "\"];\n";
       }
     }
     out += "  }\n";
@@ -72,9 +79,9 @@ std::string ModelToDot(const Model& model, const std::string& title) {
       std::string style = in.feedthrough ? "" : ", style=bold";
       if (inputs_of[b.info().instance].count(s.name))
         out += "  " + PortNode(b.info().instance, s.name, "in") + " -> " + BlockNode(static_cast<int>(i)) + " [label=\"" +
-               Escape(s.name) + "\"" + style + "];\n";
+               Escape(Local(b.info().instance, s.name)) + "\"" + style + "];\n";
       else if (s.producer >= 0)
-        out += "  " + BlockNode(s.producer) + " -> " + BlockNode(static_cast<int>(i)) + " [label=\"" + Escape(s.name) +
+        out += "  " + BlockNode(s.producer) + " -> " + BlockNode(static_cast<int>(i)) + " [label=\"" + Escape(Local(b.info().instance, s.name)) +
                "\"" + style + "];\n";
     }
   }

@@ -9,9 +9,11 @@ namespace skidflow {
 std::string Location::Describe() const {
   std::string out = file.empty() ? std::string("<input>") : file;
   if (!pointer.empty()) out += ": " + pointer;
-  if (!block.empty()) {
+  if (!eq.empty()) {
+    out += ": eq " + eq;
+    if (!block.empty() && block != eq) out += " (block " + block + ")";
+  } else if (!block.empty()) {
     out += ": block " + block;
-    if (!eq.empty() && eq != block) out += " (eq " + eq + ")";
   }
   return out;
 }

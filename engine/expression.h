@@ -55,6 +55,10 @@ struct ExprNode {
   DimensionInfo dim;   // filled by InferDimension; for numbers, by the parser
   std::vector<std::unique_ptr<ExprNode>> args;
   std::size_t begin = 0, end = 0;  // [begin, end) in the source text
+  // The span with enclosing parentheses, where there are any; parents span from these.
+  std::size_t outer_begin = std::string::npos, outer_end = std::string::npos;
+  std::size_t OuterBegin() const { return outer_begin == std::string::npos ? begin : outer_begin; }
+  std::size_t OuterEnd() const { return outer_end == std::string::npos ? end : outer_end; }
 
   // Filled by Resolve for kName nodes.
   enum class Ref { kUnresolved, kConstant, kSignal } ref = Ref::kUnresolved;

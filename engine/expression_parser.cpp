@@ -46,11 +46,11 @@ class Parser {
     SkipSpace();
     if (!Accept(":")) Fail("expected ':' of the conditional");
     NodePtr no = Conditional();
-    NodePtr node = MakeNode(ExprNode::Kind::kConditional, "?", condition->begin);
+    NodePtr node = MakeNode(ExprNode::Kind::kConditional, "?", condition->OuterBegin());
     node->args.push_back(std::move(condition));
     node->args.push_back(std::move(yes));
     node->args.push_back(std::move(no));
-    node->end = node->args.back()->end;
+    node->end = node->args.back()->OuterEnd();
     return node;
   }
 
@@ -125,7 +125,7 @@ class Parser {
     NodePtr operand = Unary();
     if (op == "+") return operand;
     NodePtr node = MakeNode(ExprNode::Kind::kUnary, op, start);
-    node->end = operand->end;
+    node->end = operand->OuterEnd();
     node->args.push_back(std::move(operand));
     return node;
   }
@@ -147,8 +147,8 @@ class Parser {
       NodePtr inner = Conditional();
       SkipSpace();
       if (!Accept(")")) Fail("expected ')' to close the '(' at position " + std::to_string(start + 1));
-      inner->begin = start;
-      inner->end = pos_;
+      inner->outer_begin = start;  // for ((x)), the outermost pair
+      inner->outer_end = pos_;
       return inner;
     }
     if (std::isdigit(static_cast<unsigned char>(c)) || c == '.') return Number();
@@ -234,8 +234,8 @@ class Parser {
   }
 
   NodePtr Binary(const std::string& op, NodePtr left, NodePtr right) {
-    NodePtr node = MakeNode(ExprNode::Kind::kBinary, op, left->begin);
-    node->end = right->end;
+    NodePtr node = MakeNode(ExprNode::Kind::kBinary, op, left->OuterBegin());
+    node->end = right->OuterEnd();
     node->args.push_back(std::move(left));
     node->args.push_back(std::move(right));
     return node;

@@ -13,6 +13,10 @@ class Rk4Stepper : public Stepper {
 
  private:
   double dt_;
+  // Times are t_base_ + k*dt_ from the last point not reached by a whole step (the start, a
+  // breakpoint), so that rounding does not accumulate in t.
+  double t_base_ = 0.0, t_last_ = 0.0;
+  long k_ = 0;
   std::vector<double> k2_, k3_, k4_, stage_;
 };
 

@@ -11,7 +11,17 @@ class Simulation::System : public OdeSystem {
  public:
   explicit System(Model& model) : model_(model) {}
   int size() const override { return model_.num_states(); }
-  void Derivative(double t, const double* x, double* xdot) override { model_.Evaluate(t, x, xdot); }
+  // Checks every evaluation, stages included, so that a NaN is traced to the block and the
+  // stage where it first appears rather than to the state it later spoils.
+  void Derivative(double t, const double* x, double* xdot) override {
+    model_.Evaluate(t, x, xdot);
+    const int n = model_.num_states();
+    for (int i = 0; i < n; ++i)
+      if (!std::isfinite(xdot[i])) {
+        std::string why = model_.DiagnoseNonFinite(t, x);
+        throw SimulationError(t, why.empty() ? "a derivative became non-finite" : why);
+      }
+  }
 
  private:
   Model& model_;
@@ -23,6 +33,8 @@ Simulation::Simulation(Model& model, const RunSettings& run, const RecordSetting
   if (record_.signals.empty()) {
     for (int i = 0; i < model_.num_signals(); ++i)
       if (model_.signals()[i].interface) record_slots_.push_back(i);
+    if (record_slots_.empty())  // a diagram without an interface: everything
+      for (int i = 0; i < model_.num_signals(); ++i) record_slots_.push_back(i);
   } else {
     for (std::size_t i = 0; i < record_.signals.size(); ++i) {
       int slot = model_.FindSignal(record_.signals[i]);
@@ -145,8 +157,7 @@ RunResult Simulation::Run() {
     // Recorded points inside the step, from the interpolant.
     while (interval > 0.0) {
       double tr = run_.t_start + static_cast<double>(next_record) * interval;
-      if (tr > t_end_of_step * (1 + 1e-12) + 1e-15) break;
-      if (tr >= t_end_of_step) break;  // the step's end is recorded below
+      if (tr >= t_end_of_step - 1e-9 * interval) break;  // at the step's end: recorded below
       Interpolate(tr, t0, t, scratch_x_.data());
       model_.Evaluate(tr, scratch_x_.data(), scratch_f_.data());
       ++result.output_evaluations;
@@ -162,17 +173,19 @@ RunResult Simulation::Run() {
       result.t_final = t;
       break;
     }
-    bool on_record_time = interval > 0.0 &&
-        std::abs(run_.t_start + static_cast<double>(next_record) * interval - t) <= 1e-9 * interval;
-    if (interval == 0.0 || on_record_time || t >= run_.t_end) {
-      Record(t, y1.data(), rec);
-      if (on_record_time) ++next_record;
-    }
+    // Modes switch before the step's end is recorded, so a recorded instant shows the values
+    // that hold from it on (a step source shows its new value at its switching time).
     std::copy(y1.begin(), y1.end(), model_.mutable_y());
     if (model_.UpdateModes(t, x.data())) {
       model_.Evaluate(t, x.data(), f.data());
       stepper->Restart();
       Check(t, x.data(), f.data());
+    }
+    bool on_record_time = interval > 0.0 &&
+        std::abs(run_.t_start + static_cast<double>(next_record) * interval - t) <= 1e-9 * interval;
+    if (interval == 0.0 || on_record_time || t >= run_.t_end) {
+      Record(t, model_.y(), rec);
+      if (on_record_time) ++next_record;
     }
     result.t_final = t;
   }

@@ -92,3 +92,15 @@ CommandResult RunCommand(const std::string& command) {
 }
 
 }  // namespace skidflow::test
+
+namespace skidflow::test {
+
+std::string DiagramJson(const std::string& blocks, const std::string& parameters,
+                        const std::string& inputs, const std::string& outputs) {
+  return R"({"name": "t", "title": "test diagram", "source": "test",
+  "interface": {"inputs": [)" + inputs + R"(], "outputs": [)" + outputs + R"(]},
+  "parameters": {)" + parameters + R"(},
+  "blocks": [)" + blocks + "]}";
+}
+
+}  // namespace skidflow::test

@@ -38,3 +38,12 @@ struct CommandResult {
 CommandResult RunCommand(const std::string& command);
 
 }  // namespace skidflow::test
+
+namespace skidflow::test {
+
+// A diagram's JSON text around the given blocks (a JSON array's contents), parameters (an
+// object's contents) and interface lists.
+std::string DiagramJson(const std::string& blocks, const std::string& parameters = "",
+                        const std::string& inputs = "", const std::string& outputs = "");
+
+}  // namespace skidflow::test

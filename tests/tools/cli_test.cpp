@@ -1,0 +1,95 @@
+// The command-line tools, as a user runs them.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+
+#include "tests/test_support.h"
+
+using namespace skidflow::test;
+using Catch::Matchers::Contains;
+using Catch::Matchers::StartsWith;
+
+namespace {
+const std::string kRun = SKIDFLOW_DIAGRAM_RUN;
+const std::string kDot = SKIDFLOW_DIAGRAM_DOT;
+const std::string kExample = SourcePath("cases/examples/spring_mass_damper.json");
+}  // namespace
+
+TEST_CASE("diagram_run runs the example case and writes CSV and a summary", "[cli]") {
+  std::string csv = WriteTemp("out.csv", ""), summary = WriteTemp("summary.json", "");
+  CommandResult r = RunCommand(kRun + " " + kExample + " --out " + csv + " --summary " + summary);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.out, Contains("steps") && Contains("rejected") && Contains("derivative evaluations") &&
+                        Contains("wall time") && Contains("X = "));
+  std::ifstream in(csv);
+  std::string header;
+  std::getline(in, header);
+  CHECK(header == "t [s],F [lbf],X [in],XD [in/s],mass.XDD [in/s^2]");
+  std::ifstream s(summary);
+  skidflow::Json j = skidflow::Json::parse(s);
+  CHECK(j.at("t_final_s").get<double>() == 0.05);
+  CHECK(j.at("final_values").contains("X"));
+}
+
+TEST_CASE("diagram_run --help documents the options", "[cli]") {
+  CommandResult r = RunCommand(kRun + " --help");
+  CHECK(r.status == 0);
+  CHECK_THAT(r.out, Contains("--set") && Contains("--out") && Contains("--summary") && Contains("--solver") &&
+                        Contains("--dt") && Contains("--t-end"));
+}
+
+TEST_CASE("diagram_run fails cleanly and leaves no half-written output", "[cli][bad-input]") {
+  std::string folder = std::filesystem::path(WriteTemp("x", "")).parent_path().string();
+  std::string csv = folder + "/never.csv";
+  CommandResult r = RunCommand(kRun + " " + kExample + " --set mass.C=-1e99 --set mass.Q=1 --out " + csv);
+  CHECK(r.status == 1);
+  CHECK_THAT(r.err, StartsWith("diagram_run: ") && Contains("has no parameter 'Q'"));
+  CHECK_FALSE(std::filesystem::exists(csv));
+  CHECK_FALSE(std::filesystem::exists(csv + ".partial"));
+  CommandResult missing = RunCommand(kRun + " /nonexistent/case.json");
+  CHECK(missing.status == 1);
+  CHECK_THAT(missing.err, Contains("/nonexistent/case.json: cannot open the file"));
+  CommandResult bad_solver = RunCommand(kRun + " " + kExample + " --solver euler");
+  CHECK(bad_solver.status == 1);
+  CHECK_THAT(bad_solver.err, Contains("expected rk4 or dopri5, got euler"));
+  CommandResult no_case = RunCommand(kRun);
+  CHECK(no_case.status == 2);
+}
+
+TEST_CASE("diagram_run's options override the case", "[cli]") {
+  // With rk4 at a 1e-5 s step to 0.02 s: the summary says rk4 and 2000 steps.
+  std::string summary = WriteTemp("summary.json", "");
+  CommandResult r = RunCommand(kRun + " " + kExample + " --solver rk4 --dt 1e-5 --t-end 0.02 --summary " + summary);
+  REQUIRE(r.status == 0);
+  std::ifstream s(summary);
+  skidflow::Json j = skidflow::Json::parse(s);
+  CHECK(j.at("solver") == "rk4");
+  CHECK(j.at("steps").get<long>() == 2000);
+  CHECK(j.at("t_final_s").get<double>() == 0.02);
+}
+
+TEST_CASE("diagram_dot draws a case in the flow-diagram style", "[cli]") {
+  CommandResult r = RunCommand(kDot + " " + kExample);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.out, StartsWith("digraph skidflow {"));
+  CHECK_THAT(r.out, Contains("subgraph cluster_0") && Contains("subgraph cluster_1") && Contains("style=dashed"));
+  CHECK_THAT(r.out, Contains("shape=triangle") && Contains("shape=box"));
+  CHECK_THAT(r.out, Contains("XDD = (F - C*X - D*XD)/M"));
+  // A diagram alone draws too: its inputs are open.
+  CommandResult d = RunCommand(kDot + " " + SourcePath("diagrams/examples/spring_mass_damper.json"));
+  CHECK(d.status == 0);
+  CHECK_THAT(d.out, Contains("\"in::F\""));
+}
+
+TEST_CASE("diagram_dot renders SVG when graphviz is installed", "[cli]") {
+  if (RunCommand("command -v dot").status != 0) {
+    WARN("graphviz's dot is not installed; SVG rendering not tested");
+    return;
+  }
+  std::string svg = WriteTemp("d.svg", "");
+  CommandResult r = RunCommand(kDot + " " + kExample + " -o " + svg);
+  REQUIRE(r.status == 0);
+  std::ifstream in(svg);
+  std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  CHECK_THAT(content, Contains("<svg"));
+}
