@@ -73,3 +73,10 @@ include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
+
+# Benchmarks (Google Benchmark, libbenchmark-dev): speed is measured here, never in tests.
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(bench_blocks tools/bench/block_eval_bench.cpp)
+  target_link_libraries(bench_blocks PRIVATE skidflow_engine benchmark::benchmark)
+endif()

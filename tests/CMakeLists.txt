@@ -15,6 +15,7 @@ add_executable(skidflow_tests
   engine/solver_test.cpp
   engine/bad_input_test.cpp
   engine/case_test.cpp
+  engine/repository_test.cpp
   blocks/sources_test.cpp
   blocks/function_test.cpp
   blocks/integrators_test.cpp
