@@ -13,6 +13,7 @@ find_package(Boost 1.74 REQUIRED)           # libboost-graph-dev (header-only pa
 find_package(nlohmann_json 3.11 REQUIRED)   # nlohmann-json3-dev
 find_package(CLI11 REQUIRED)                # libcli11-dev
 find_package(Catch2 2.13 REQUIRED)          # catch2
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)  # libeigen3-dev
 
 set(SKIDFLOW_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
   -Wno-restrict)  # GCC 12 reports std::string concatenation falsely (GCC bug 105329)

@@ -58,7 +58,7 @@ std::string ModelToDot(const Model& model, const std::string& title) {
                                 ? Escape(output + " = " + Shorten(info.label, 48))
                                 : Escape(output) + "\\n" + Escape(info.type + " " + info.label);
         std::string style = info.provenance == "reconstructed" ? ", style=\"rounded\"" : "";
-        out += "    " + BlockNode(i) + " [shape=box" + style + ", label=\"" + Escape(info.eq) + "\\n" + label + "\"];\n";
+        out += "    " + BlockNode(i) + " [shape=box" + style + ", label=\"" + Escape(info.id) + "\\n" + label + "\"];\n";
       }
     }
     out += "  }\n";

@@ -1,7 +1,7 @@
 include(Catch)
 
 add_library(skidflow_test_main STATIC test_main.cpp test_support.cpp)
-target_link_libraries(skidflow_test_main PUBLIC skidflow_engine Catch2::Catch2)
+target_link_libraries(skidflow_test_main PUBLIC skidflow_engine Catch2::Catch2 Eigen3::Eigen)
 target_compile_definitions(skidflow_test_main PUBLIC
   SKIDFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SKIDFLOW_DIAGRAM_RUN="$<TARGET_FILE:diagram_run>"
@@ -16,6 +16,7 @@ add_executable(skidflow_tests
   engine/bad_input_test.cpp
   engine/case_test.cpp
   engine/repository_test.cpp
+  diagrams/brake_test.cpp
   blocks/sources_test.cpp
   blocks/function_test.cpp
   blocks/integrators_test.cpp

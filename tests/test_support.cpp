@@ -104,3 +104,32 @@ std::string DiagramJson(const std::string& blocks, const std::string& parameters
 }
 
 }  // namespace skidflow::test
+
+#include <Eigen/Dense>
+
+namespace skidflow::test {
+
+Sinusoid FitSinusoid(const std::vector<double>& t, const std::vector<double>& y, double omega) {
+  Eigen::MatrixXd a(static_cast<Eigen::Index>(t.size()), 3);
+  Eigen::VectorXd b(static_cast<Eigen::Index>(t.size()));
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    Eigen::Index r = static_cast<Eigen::Index>(i);
+    a(r, 0) = 1.0;
+    a(r, 1) = std::sin(omega * t[i]);
+    a(r, 2) = std::cos(omega * t[i]);
+    b(r) = y[i];
+  }
+  Eigen::Vector3d c = a.colPivHouseholderQr().solve(b);
+  // s*sin + k*cos = A*sin(wt + phase) with A*cos(phase) = s, A*sin(phase) = k.
+  return Sinusoid{c(0), std::hypot(c(1), c(2)), std::atan2(c(2), c(1))};
+}
+
+RunResult RunCaseText(const std::string& json, const std::vector<std::string>& sets) {
+  Case c = LoadCase(WriteTemp("case.json", json));
+  LinkOptions options;
+  for (const std::string& s : sets) options.overrides.push_back(ParseSetArgument(s));
+  Model model = Link(c, options);
+  return Simulation(model, c.run, c.record).Run();
+}
+
+}  // namespace skidflow::test

@@ -47,3 +47,16 @@ std::string DiagramJson(const std::string& blocks, const std::string& parameters
                         const std::string& inputs = "", const std::string& outputs = "");
 
 }  // namespace skidflow::test
+
+namespace skidflow::test {
+
+// Least-squares fit y ~ mean + amplitude*sin(omega*t + phase) over the samples.
+struct Sinusoid {
+  double mean, amplitude, phase;  // phase in rad
+};
+Sinusoid FitSinusoid(const std::vector<double>& t, const std::vector<double>& y, double omega);
+
+// Runs a case given as JSON text (written to a temporary file), with --set style overrides.
+RunResult RunCaseText(const std::string& json, const std::vector<std::string>& sets = {});
+
+}  // namespace skidflow::test

@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
       "command-line use), and no output file is left half-written."};
   std::string case_path, out_path, summary_path, solver;
   std::vector<std::string> sets;
-  double dt = 0.0, t_end = 0.0;
+  double dt = 0.0, t_end = 0.0, interval = -1.0;
   app.add_option("case", case_path, "the case JSON file")->required();
   app.add_option("--set", sets,
                  "override a parameter: NAME=VALUE in its declared unit, or NAME=VALUE UNIT; NAME "
@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   app.add_option("--solver", solver, "override the case's solver: rk4 or dopri5");
   app.add_option("--dt", dt, "override the step (rk4) or first step (dopri5), s");
   app.add_option("--t-end", t_end, "override the end time, s");
+  app.add_option("--interval", interval, "override the recording interval, s (0: every step)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -43,6 +44,7 @@ int main(int argc, char** argv) {
     }
     if (dt < 0.0 || t_end < 0.0)
       throw InputError({Problem{Location{"command line", "", "", ""}, "--dt and --t-end must be positive"}});
+    if (interval >= 0.0) c.record.interval = interval;
     if (dt > 0.0) c.run.dt = dt;
     if (t_end > 0.0) c.run.t_end = t_end;
     if (c.run.solver == "rk4" && !(c.run.dt > 0.0))

@@ -1,0 +1,250 @@
+// The brake diagram (report §III.1, eqs 1.1-1.18): each equation at a hand-computed point,
+// then the brake's static, free and forced behaviour against hand calculations and the
+// linear single-mass solution.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <complex>
+
+#include "tests/test_support.h"
+
+using namespace skidflow;
+using namespace skidflow::test;
+using Catch::Matchers::WithinAbs;
+using Catch::Matchers::WithinRel;
+
+namespace {
+
+// The report's values (diagrams/brake.json cites each).
+constexpr double kABP = 13.3, kCBR = 5850, kCB1 = 6.2e5, kWBB = 138 / 386.08858;
+constexpr double kSB1 = 1.55 / 13.3, kFBR0 = 1330, kRBT = 6.25, kNR = 7;
+constexpr double kHB1 = 0.05, kHB2 = 0.95, kRBI = 4.40, kRBO = 8.25, kMUK = 0.15, kMUKP = 0.10;
+constexpr double kHOFC = 28.8, kHOFP = 0.20, kGFM = 1.5, kVFS = 0.1;
+const double kOmegaN = std::sqrt(kCB1 / kWBB);
+const double kDB1 = 0.01 * kCB1 / kOmegaN;
+
+std::string BrakeCase(const std::string& run, const std::string& extra = "") {
+  return R"({"name": "brake_test", "title": "brake driven by pressure and wheel speed",
+    "modules": [
+      {"instance": "drive", "diagram": ")" + SourcePath("diagrams/examples/brake_drive.json") + R"("},
+      {"instance": "brake", "diagram": ")" + SourcePath("diagrams/brake.json") + R"("}],
+    "run": )" + run + extra + "}";
+}
+
+// Friction off: the report derives CBR and CB1 (eqs 1.13-1.14) "assuming that no frictional
+// effects are present".
+const std::vector<std::string> kNoFriction = {"MUK=0", "MUKP=0", "HOFC=0", "HOFP=0"};
+
+std::vector<std::string> Join(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+// Static equilibrium with the discs touching and no friction: PB*ABP - FBR0 - CBR*XP = CB1*(XP - SB1).
+double StaticXp(double pb) { return (pb * kABP - kFBR0 + kCB1 * kSB1) / (kCB1 + kCBR); }
+
+Model LinkBrake() {
+  LinkOptions options;
+  options.open_inputs = true;
+  return Link(SingleDiagramCase(SourcePath("diagrams/brake.json")), options);
+}
+
+}  // namespace
+
+TEST_CASE("brake equations at hand-computed points", "[brake][equations]") {
+  Model m = LinkBrake();
+  auto eval = [&](const std::string& id, std::vector<std::pair<std::string, double>> in) {
+    return m.EvaluateBlock(BlockById(m, id), in);
+  };
+  // 1.2: XP = 0.2 in > SB1 = 0.11654 in: 6.2e5*(0.2 - 0.11654) + 4.7075*1 = 51749.1 lbf.
+  CHECK_THAT(eval("1.2", {{"XP", 0.2}, {"XPD", 1.0}}), WithinRel(kCB1 * (0.2 - kSB1) + kDB1, 1e-12));
+  CHECK(eval("1.2", {{"XP", 0.1}, {"XPD", 1.0}}) == 0.0);
+  CHECK_THAT(kDB1, WithinRel(4.71, 0.002));  // eq 1.15's value
+  // 1.3: CB2 = 0 for a new brake.
+  CHECK(eval("1.3", {{"XP", 0.2}, {"XPD", 1.0}}) == 0.0);
+  // 1.1: FB = FB1 + FB2.
+  CHECK(eval("1.1", {{"FB1", 3.0}, {"FB2", 4.0}}) == 7.0);
+  // 1.11: VB = 6.25 in * 100 rad/s = 625 in/s.
+  CHECK_THAT(eval("1.11", {{"WB", 100.0}}), WithinRel(625.0, 1e-14));
+  // 1.10: at VB = 100 in/s, 0.10 + 0.05*exp(-0.03*100) = 0.1024894; odd; zero at rest;
+  // in the linear region VB = 0.5 in/s: (0.10 + 0.05*exp(-0.015))*0.5 = 0.0746281.
+  CHECK_THAT(eval("1.10", {{"VB", 100.0}}), WithinRel(0.10 + 0.05 * std::exp(-3.0), 1e-12));
+  CHECK_THAT(eval("1.10", {{"VB", -100.0}}), WithinRel(-(0.10 + 0.05 * std::exp(-3.0)), 1e-12));
+  CHECK(eval("1.10", {{"VB", 0.0}}) == 0.0);
+  CHECK_THAT(eval("1.10", {{"VB", 0.5}}), WithinRel((0.10 + 0.05 * std::exp(-0.015)) * 0.5, 1e-12));
+  // 1.9: TBT = 2*6.25*7*1000*0.1 = 8750 lbf*in.
+  CHECK_THAT(eval("1.9", {{"FB", 1000.0}, {"MUBS", 0.1}}), WithinRel(8750.0, 1e-14));
+  // 1.4 (Figure 4): 0 at rest; 1.5 - 0.5*0.5 = 1.25 at half VFS; 1 beyond VFS; odd.
+  CHECK(eval("1.4", {{"XPD", 0.0}}) == 0.0);
+  CHECK_THAT(eval("1.4", {{"XPD", 0.5 * kVFS}}), WithinRel(1.25, 1e-14));
+  CHECK_THAT(eval("1.4", {{"XPD", -0.5 * kVFS}}), WithinRel(-1.25, 1e-14));
+  CHECK(eval("1.4", {{"XPD", 0.3}}) == 1.0);
+  CHECK(eval("1.4", {{"XPD", -0.3}}) == -1.0);
+  // 1.5: 1e5*1*0.15*(0.05/4.40 + 1/8.25) = 1988.64 lbf.
+  CHECK_THAT(eval("1.5", {{"TBT", 1e5}, {"GF", 1.0}}), WithinRel(1e5 * kMUK * (kHB1 / kRBI + 1 / kRBO), 1e-12));
+  // 1.6: 28.8 + 0.2*1000 + 1e5*0.10*0.95/6.25 = 1748.8 lbf.
+  CHECK_THAT(eval("1.6", {{"TBT", 1e5}, {"GF", 1.0}, {"PB", 1000.0}}), WithinRel(1748.8, 1e-12));
+  // 1.7: 1330 + 5850*0.1 = 1915 lbf.
+  CHECK_THAT(eval("1.7", {{"XP", 0.1}}), WithinRel(1915.0, 1e-12));
+  // 1.8: bottomed 0.001 in below SBB = 0: 6.2e5*0.001 = 620 lbf pushing back; 0 off the bottom.
+  CHECK_THAT(eval("1.8", {{"XP", -0.001}, {"XPD", 0.0}}), WithinRel(620.0, 1e-12));
+  CHECK(eval("1.8", {{"XP", 0.01}, {"XPD", 0.0}}) == 0.0);
+  // 1.12a: 500*13.3 - 1000 - 1500 + 10 = 4160 lbf.
+  CHECK_THAT(eval("1.12a", {{"PB", 500.0}, {"FB", 1000.0}, {"FBR", 1500.0}, {"FBB", 10.0}}),
+             WithinRel(4160.0, 1e-12));
+  // 1.12b: 1.5*(28.8 + 200 + 1e5*(0.15*0.1325758 + 0.10*0.95/6.25)) = 5606.2 lbf.
+  CHECK_THAT(eval("1.12b", {{"PB", 1000.0}, {"TBT", 1e5}}),
+             WithinRel(kGFM * (kHOFC + kHOFP * 1000 + 1e5 * (kMUK * (kHB1 / kRBI + 1 / kRBO) + kMUKP * kHB2 / kRBT)), 1e-12));
+  // 1.12c: stuck (XPD = 0): friction balances FNET up to FSC; sliding: FKP + FOR.
+  CHECK(eval("1.12c", {{"XPD", 0.0}, {"FNET", 100.0}, {"FSC", 500.0}}) == 100.0);
+  CHECK(eval("1.12c", {{"XPD", 0.0}, {"FNET", 800.0}, {"FSC", 500.0}}) == 500.0);
+  CHECK(eval("1.12c", {{"XPD", 1.0}, {"FKP", 10.0}, {"FOR", 20.0}}) == 30.0);
+  // 1.12: XPDD = (100 - 30)/WBB.
+  CHECK_THAT(eval("1.12", {{"FNET", 100.0}, {"FFR", 30.0}}), WithinRel(70.0 / kWBB, 1e-12));
+}
+
+TEST_CASE("brake static pressure-displacement has Figure 6's two slopes", "[brake]") {
+  // Pressure ramped 0 -> 1500 psi over 50 s with the wheel at rest: quasi-static (the ramp's
+  // ringing before the discs touch is v/w = 0.068 in/s / 128 rad/s = 5e-4 in).
+  std::string run = R"({"solver": "dopri5", "rtol": 1e-7, "atol": 1e-9, "t_end": 50},
+    "record": {"signals": ["PB", "XP"], "interval": 0.01})";
+  RunResult r = RunCaseText(BrakeCase(run), Join({"drive.PRAMP=1500", "drive.TP=50"}, kNoFriction));
+  std::vector<double> pb = Column(r, "PB"), xp = Column(r, "XP");
+  auto slope = [&](double p_lo, double p_hi) {
+    double n = 0, sp = 0, sx = 0, spp = 0, spx = 0;
+    for (std::size_t i = 0; i < pb.size(); ++i)
+      if (pb[i] >= p_lo && pb[i] <= p_hi) {
+        n += 1; sp += pb[i]; sx += xp[i]; spp += pb[i] * pb[i]; spx += pb[i] * xp[i];
+      }
+    return (n * spx - sp * sx) / (n * spp - sp * sp);
+  };
+  // Bottomed below 100 psi (eq 1.16): XP = -(1330 - 13.3*PB)/CBB, within 0.003 in of 0.
+  for (std::size_t i = 0; i < pb.size(); ++i)
+    if (pb[i] < 100.0) REQUIRE(std::abs(xp[i]) < 0.003);
+  // Before the discs touch (100 psi + SB1*CBR/ABP = 151 psi): ABP/CBR = 0.002274 in/psi (eq 1.13).
+  CHECK_THAT(slope(105, 145), WithinRel(kABP / kCBR, 0.01));
+  // After: ABP/(CBR + CB1) = 2.125e-5 in/psi (eq 1.14).
+  CHECK_THAT(slope(300, 1500), WithinRel(kABP / (kCBR + kCB1), 0.01));
+}
+
+TEST_CASE("brake friction holds the piston until the seal friction is overcome", "[brake]") {
+  // With friction, the piston leaves the bottom once 13.3*(PB - 100) exceeds the static seal
+  // friction GFM*(HOFC + HOFP*PB) = 1.5*(28.8 + 0.2*105) = 75 lbf: at about 105.6 psi.
+  std::string run = R"({"solver": "dopri5", "rtol": 1e-7, "atol": 1e-9, "t_end": 10},
+    "record": {"signals": ["PB", "XP"], "interval": 0.005})";
+  RunResult r = RunCaseText(BrakeCase(run), {"drive.PRAMP=300", "drive.TP=10"});
+  std::vector<double> pb = Column(r, "PB"), xp = Column(r, "XP");
+  double breakaway = 0.0;
+  for (std::size_t i = 0; i < pb.size(); ++i)
+    if (xp[i] > 0.001) {
+      breakaway = pb[i];
+      break;
+    }
+  // XP = 0.001 in lies 0.001*CBR/ABP = 0.44 psi of spring travel past the breakaway point.
+  CHECK_THAT(breakaway, WithinAbs(105.6 + 0.44, 1.5));
+}
+
+TEST_CASE("brake axial natural frequency is sqrt(CB1/WBB)", "[brake]") {
+  // Free response about the static point at 1000 psi, friction off, displaced by 1e-4 in.
+  // Both springs act with the discs touching: w = sqrt((CB1 + CBR)/WBB) = 1323 rad/s; the
+  // report quotes sqrt(CB1/WBB) = 1315 (eq 1.15). Damping ratio DB1/(2*sqrt(K*WBB)) = 0.005
+  // shifts the damped frequency by a factor sqrt(1 - 0.005^2): 1e-5.
+  std::string run = R"({"solver": "dopri5", "rtol": 1e-10, "atol": 1e-13, "t_end": 0.1},
+    "record": {"signals": ["XPD"], "interval": 1e-6})";
+  std::string initial = R"(, "initial": {"XP": )" + std::to_string(StaticXp(1000) + 1e-4) + "}";
+  RunResult r = RunCaseText(BrakeCase(run, initial), Join({"drive.P0=1000"}, kNoFriction));
+  std::vector<double> t = Column(r, "t"), v = Column(r, "XPD");
+  std::vector<double> crossings;  // upward zero crossings of XPD, interpolated
+  for (std::size_t i = 1; i < v.size(); ++i)
+    if (v[i - 1] < 0 && v[i] >= 0) crossings.push_back(t[i - 1] + (t[i] - t[i - 1]) * (-v[i - 1]) / (v[i] - v[i - 1]));
+  REQUIRE(crossings.size() > 10);
+  double period = (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
+  double omega = 2 * M_PI / period;
+  CHECK_THAT(omega, WithinRel(std::sqrt((kCB1 + kCBR) / kWBB), 1e-4));
+  CHECK_THAT(omega, WithinRel(1315.0, 0.01));
+}
+
+TEST_CASE("brake steady torque equals eq 1.9 with the steady forces", "[brake]") {
+  // Wheel spinning at 100 rad/s (VB = 625 in/s, MUBS = 0.10 + 0.05*exp(-18.75)), 1000 psi.
+  const double mubs = 0.10 + 0.05 * std::exp(-0.03 * 625.0);
+  std::string run = R"({"solver": "dopri5", "rtol": 1e-9, "atol": 1e-12, "t_end": 2},
+    "record": {"signals": ["TBT", "FB", "XP"], "interval": 0.01})";
+  SECTION("without friction: FB = CB1*(XP - SB1) at the static XP") {
+    std::string initial = R"(, "initial": {"XP": )" + std::to_string(StaticXp(1000)) + "}";
+    RunResult r = RunCaseText(BrakeCase(run, initial), Join({"drive.P0=1000", "drive.W0=100"}, kNoFriction));
+    double fb = kCB1 * (StaticXp(1000) - kSB1);  // 11,845 lbf
+    CHECK_THAT(FinalValue(r, "FB"), WithinRel(fb, 1e-6));
+    CHECK_THAT(FinalValue(r, "TBT"), WithinRel(2 * kRBT * kNR * fb * mubs, 1e-6));
+  }
+  SECTION("with friction, applied from rest: FB lies below the frictionless value by up to the static friction") {
+    // Applied over 1 s from 0 psi and held: the piston comes to rest held by friction, so
+    // PB*ABP - FBR - FSC <= FB <= PB*ABP - FBR, with FSC from eq 1.12b at the final torque.
+    RunResult r = RunCaseText(BrakeCase(run), {"drive.PRAMP=1000", "drive.TP=1", "drive.W0=100"});
+    double fb = FinalValue(r, "FB"), tbt = FinalValue(r, "TBT"), xp = FinalValue(r, "XP");
+    double fnet = 1000 * kABP - (kFBR0 + kCBR * xp);
+    double fsc = kGFM * (kHOFC + kHOFP * 1000 + tbt * (kMUK * (kHB1 / kRBI + 1 / kRBO) + kMUKP * kHB2 / kRBT));
+    CHECK(fb <= fnet * (1 + 1e-9));
+    CHECK(fb >= (fnet - fsc) * (1 - 1e-9));
+    CHECK_THAT(tbt, WithinRel(2 * kRBT * kNR * fb * mubs, 1e-9));  // eq 1.9 holds at every instant
+  }
+}
+
+TEST_CASE("brake friction neither chatters nor divides by zero as the wheel stops", "[brake]") {
+  // 1000 psi held, wheel slowing linearly from 10 rad/s to rest over 1 s, then at rest: VB
+  // and XPD both go to zero. The piston must stay stuck (|XPD| < VSTICK = 0.001 in/s, FB
+  // constant), the torque follow eq 1.9 with eq 1.10's MUBS of the instantaneous VB (rising
+  // as the lining slows, to 0 through the linear region |VB| < 1 in/s) without oscillation,
+  // and no value turn NaN.
+  std::string run = R"({"solver": "dopri5", "rtol": 1e-7, "atol": 1e-10, "t_end": 2},
+    "record": {"signals": ["TBT", "XPD", "FB", "MUBS"], "interval": 0.001})";
+  std::string initial = R"(, "initial": {"XP": )" + std::to_string(StaticXp(1000)) + "}";
+  RunResult r = RunCaseText(BrakeCase(run, initial), {"drive.P0=1000", "drive.W0=10", "drive.WRAMP=-10", "drive.TW=1"});
+  std::vector<double> t = Column(r, "t"), tbt = Column(r, "TBT"), xpd = Column(r, "XPD"), fb = Column(r, "FB");
+  double fb_stuck = 0.0;
+  int turns = 0;  // changes of sign of the torque's slope
+  double last_slope = 0.0;
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    REQUIRE(std::isfinite(tbt[i]));
+    if (t[i] < 0.05) continue;
+    if (fb_stuck == 0.0) fb_stuck = fb[i];
+    CHECK(std::abs(xpd[i]) < 0.001);
+    CHECK_THAT(fb[i], WithinRel(fb_stuck, 1e-6));
+    double vb = kRBT * std::max(0.0, 10.0 - 10.0 * t[i]);
+    double mubs = (0.10 + 0.05 * std::exp(-0.03 * vb)) * std::min(1.0, vb / 1.0);
+    CHECK_THAT(tbt[i], WithinAbs(2 * kRBT * kNR * fb_stuck * mubs, 1e-3 * tbt[0]));
+    double slope = tbt[i] - tbt[i - 1];
+    if (slope != 0.0 && last_slope != 0.0 && (slope > 0) != (last_slope > 0)) ++turns;
+    if (slope != 0.0) last_slope = slope;
+  }
+  CHECK(turns == 1);  // rises as MUBS rises toward MUB1, then falls to zero: one turn
+  CHECK(FinalValue(r, "TBT") == 0.0);
+  CHECK(FinalValue(r, "MUBS") == 0.0);
+}
+
+TEST_CASE("brake torque response to sinusoidal pressure matches the linear single-mass solution", "[brake]") {
+  // Friction off, the model is linear about 1000 psi: FB/PB = ABP*(CB1 + i*w*DB1)/(K - WBB*w^2
+  // + i*w*DB1) with K = CB1 + CBR, and TBT = 2*RBT*NR*MUBS*FB at constant wheel speed.
+  for (double cps : {10.0, 100.0, 1000.0}) {
+    double w = 2 * M_PI * cps;
+    double t_end = 0.9 + 20.0 / cps;  // 0.9 s for the start transient (tau = 0.15 s), then 20 periods
+    std::string run = R"({"solver": "dopri5", "rtol": 1e-9, "atol": 1e-12, "max_step": )" + std::to_string(0.02 / cps) +
+                      R"(, "t_end": )" + std::to_string(t_end) + R"(},
+      "record": {"signals": ["PB", "TBT"], "interval": )" + std::to_string(0.01 / cps) + "}";
+    std::string initial = R"(, "initial": {"XP": )" + std::to_string(StaticXp(1000)) + "}";
+    RunResult r = RunCaseText(BrakeCase(run, initial),
+                              Join({"drive.P0=1000", "drive.P1=100", "drive.FP=" + std::to_string(cps),
+                                    "drive.W0=100"}, kNoFriction));
+    std::vector<double> t, pb, tbt;
+    std::vector<double> ta = Column(r, "t"), pa = Column(r, "PB"), qa = Column(r, "TBT");
+    for (std::size_t i = 0; i < ta.size(); ++i)
+      if (ta[i] >= 0.9) { t.push_back(ta[i]); pb.push_back(pa[i]); tbt.push_back(qa[i]); }
+    Sinusoid p = FitSinusoid(t, pb, w), q = FitSinusoid(t, tbt, w);
+    const double mubs = 0.10 + 0.05 * std::exp(-0.03 * 625.0);
+    std::complex<double> h = kABP * std::complex<double>(kCB1, w * kDB1) /
+                             std::complex<double>(kCB1 + kCBR - kWBB * w * w, w * kDB1) * (2 * kRBT * kNR * mubs);
+    INFO(cps << " cps: torque/pressure " << q.amplitude / p.amplitude << " vs " << std::abs(h) << ", phase "
+              << (q.phase - p.phase) * 180 / M_PI << " deg vs " << std::arg(h) * 180 / M_PI);
+    CHECK_THAT(q.amplitude / p.amplitude, WithinRel(std::abs(h), 2e-3));
+    double phase = std::remainder(q.phase - p.phase, 2 * M_PI);
+    CHECK_THAT(phase, WithinAbs(std::arg(h), 2e-3));
+  }
+}
