@@ -35,6 +35,16 @@ class BlockBuilder {
   // The same for the signal name at index `index` of the array at `key`.
   virtual bool AddInputAt(Block& block, const std::string& key, std::size_t index,
                           bool feedthrough, Unit* unit) = 0;
+  // An input that must have the output's dimension (limiters, dead zones, lags): adds it and
+  // reports a problem if the dimensions differ.
+  bool AddInputLikeOutput(Block& block, const std::string& key, bool feedthrough) {
+    Unit unit;
+    if (!AddInput(block, key, feedthrough, &unit)) return false;
+    if (unit.dimension == output_unit().dimension) return true;
+    Problem(key, "the input is " + unit.dimension.ToString() + " but the output is " +
+                     output_unit().dimension.ToString() + "; they must have one dimension");
+    return false;
+  }
   // Parses the expression at `key`, resolves its names (parameters fold to constants,
   // signals become inputs of the block, all feedthrough), checks its dimension against the
   // output unit unless the block is marked unchecked, and folds constants. nullptr on error.

@@ -29,12 +29,7 @@ std::unique_ptr<Block> MakeLagBlock(BlockBuilder& builder) {
   if (!(tau > 0.0)) builder.Problem("tau", "the time constant must be positive");
   auto block = std::make_unique<LagBlock>(tau > 0.0 ? tau : 1.0,
                                           builder.Constant("initial", builder.output_unit(), false, 0.0));
-  Unit in_unit;
-  if (builder.AddInput(*block, "in", false, &in_unit) &&
-      in_unit.dimension != builder.output_unit().dimension)
-    builder.Problem("in", "a lag's input (" + in_unit.dimension.ToString() +
-                              ") and output (" + builder.output_unit().dimension.ToString() +
-                              ") must have one dimension");
+  builder.AddInputLikeOutput(*block, "in", false);
   builder.Finish(*block);
   block->mutable_info().label = "tau = " + FormatNumber(tau) + " s";
   return block;

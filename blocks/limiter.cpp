@@ -23,10 +23,7 @@ std::unique_ptr<Block> MakeLimiterBlock(BlockBuilder& builder) {
   double upper = builder.Constant("upper", unit, true, 0.0);
   if (!(lower < upper)) builder.Problem("upper", "the upper limit must be above the lower limit");
   auto block = std::make_unique<LimiterBlock>(lower, upper);
-  Unit in_unit;
-  if (builder.AddInput(*block, "in", true, &in_unit) && in_unit.dimension != unit.dimension)
-    builder.Problem("in", "the input is " + in_unit.dimension.ToString() + " but the output is " +
-                              unit.dimension.ToString());
+  builder.AddInputLikeOutput(*block, "in", true);
   builder.Finish(*block);
   block->mutable_info().label = "[" + FormatNumber(unit.FromInternal(lower)) + ", " +
                                 FormatNumber(unit.FromInternal(upper)) + "] " + unit.text;
