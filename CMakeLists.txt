@@ -14,6 +14,7 @@ find_package(nlohmann_json 3.11 REQUIRED)   # nlohmann-json3-dev
 find_package(CLI11 REQUIRED)                # libcli11-dev
 find_package(Catch2 2.13 REQUIRED)          # catch2
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)  # libeigen3-dev
+find_package(SUNDIALS 6 REQUIRED)          # libsundials-dev: CVODE for stiff models
 
 set(SKIDFLOW_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
   -Wno-restrict)  # GCC 12 reports std::string concatenation falsely (GCC bug 105329)
@@ -36,6 +37,7 @@ add_library(skidflow_engine STATIC
   engine/stepper.cpp
   engine/rk4.cpp
   engine/dopri5.cpp
+  engine/cvode_stepper.cpp
   engine/simulation.cpp
   engine/output_files.cpp
   engine/summary.cpp
@@ -59,7 +61,8 @@ add_library(skidflow_engine STATIC
   blocks/ramp.cpp
 )
 target_include_directories(skidflow_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(skidflow_engine PUBLIC nlohmann_json::nlohmann_json Boost::boost)
+target_link_libraries(skidflow_engine PUBLIC nlohmann_json::nlohmann_json Boost::boost
+  SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared)
 target_compile_options(skidflow_engine PRIVATE ${SKIDFLOW_WARNINGS})
 
 add_executable(diagram_run tools/diagram_run.cpp)

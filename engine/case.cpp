@@ -95,8 +95,8 @@ Case ParseCase(const Json& json, const std::string& path) {
     ObjectReader r(*run, top.At("run"), d);
     r.AllowOnly({"solver", "t_start", "t_end", "dt", "rtol", "atol", "max_step", "stop"});
     c.run.solver = r.OptionalString("solver", "dopri5");
-    if (c.run.solver != "rk4" && c.run.solver != "dopri5")
-      r.Problem("solver", "expected \"rk4\" or \"dopri5\", got \"" + c.run.solver + "\"");
+    if (c.run.solver != "rk4" && c.run.solver != "dopri5" && c.run.solver != "cvode")
+      r.Problem("solver", "expected \"rk4\", \"dopri5\" or \"cvode\", got \"" + c.run.solver + "\"");
     c.run.t_start = r.OptionalNumber("t_start", 0.0);
     if (r.Require("t_end")) c.run.t_end = r.OptionalNumber("t_end", 1.0);
     if (!(c.run.t_end > c.run.t_start)) r.Problem("t_end", "the end time must be after the start time");

@@ -37,13 +37,13 @@ struct ModuleInstance {
 };
 
 struct RunSettings {
-  std::string solver = "dopri5";  // "rk4" or "dopri5"
+  std::string solver = "dopri5";  // "rk4", "dopri5" or "cvode" (stiff: BDF)
   double t_start = 0.0;
   double t_end = 1.0;
-  double dt = 0.0;        // rk4: the step; dopri5: the first step (0: chosen automatically)
+  double dt = 0.0;        // rk4: the step; dopri5, cvode: the first step (0: chosen automatically)
   double rtol = 1e-6;
   double atol = 1e-9;
-  double max_step = 0.0;  // dopri5: 0 means no limit
+  double max_step = 0.0;  // dopri5, cvode: 0 means no limit
   std::string stop;       // expression over global signals, true to stop; "" for none
   Location stop_where;
 };

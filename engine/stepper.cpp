@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "engine/cvode_stepper.h"
 #include "engine/dopri5.h"
 #include "engine/rk4.h"
 
@@ -13,7 +14,8 @@ std::unique_ptr<Stepper> MakeStepper(const StepperSettings& settings, int size) 
     return std::make_unique<Rk4Stepper>(settings.dt, size);
   }
   if (settings.solver == "dopri5") return std::make_unique<Dopri5Stepper>(settings, size);
-  throw std::invalid_argument("unknown solver '" + settings.solver + "' (known: rk4, dopri5)");
+  if (settings.solver == "cvode") return std::make_unique<CvodeStepper>(settings, size);
+  throw std::invalid_argument("unknown solver '" + settings.solver + "' (known: rk4, dopri5, cvode)");
 }
 
 }  // namespace skidflow

@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
                  "is instance.PARAM, or PARAM where one instance has it (repeatable)");
   app.add_option("--out", out_path, "write the recorded signals to this CSV file");
   app.add_option("--summary", summary_path, "write the summary as JSON to this file");
-  app.add_option("--solver", solver, "override the case's solver: rk4 or dopri5");
+  app.add_option("--solver", solver, "override the case's solver: rk4, dopri5 or cvode (stiff BDF)");
   app.add_option("--dt", dt, "override the step (rk4) or first step (dopri5), s");
   app.add_option("--t-end", t_end, "override the end time, s");
   app.add_option("--interval", interval, "override the recording interval, s (0: every step)");
@@ -38,8 +38,8 @@ int main(int argc, char** argv) {
   try {
     Case c = LoadCase(case_path);
     if (!solver.empty()) {
-      if (solver != "rk4" && solver != "dopri5")
-        throw InputError({Problem{Location{"--solver", "", "", ""}, "expected rk4 or dopri5, got " + solver}});
+      if (solver != "rk4" && solver != "dopri5" && solver != "cvode")
+        throw InputError({Problem{Location{"--solver", "", "", ""}, "expected rk4, dopri5 or cvode, got " + solver}});
       c.run.solver = solver;
     }
     if (dt < 0.0 || t_end < 0.0)

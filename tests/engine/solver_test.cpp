@@ -111,7 +111,8 @@ TEST_CASE("the solver lands on a step source's switching time", "[solver]") {
   std::string json = DiagramJson(R"(
     {"id": "u", "type": "step", "out": "U", "unit": "1/s", "time": 0.3, "before": 0, "after": 1},
     {"id": "x", "type": "integrator", "out": "X", "unit": "1", "in": "U"})");
-  for (std::string solver : {"rk4", "dopri5"}) {
+  for (std::string solver : {"rk4", "dopri5", "cvode"}) {
+    INFO(solver);
     RunSettings run;
     run.solver = solver;
     run.dt = 0.25;
@@ -119,4 +120,45 @@ TEST_CASE("the solver lands on a step source's switching time", "[solver]") {
     RunResult r = RunDiagramText(json, run);
     CHECK_THAT(FinalValue(r, "X"), WithinAbs(0.7, 1e-12));
   }
+}
+
+TEST_CASE("the BDF solver meets its tolerance on the damped oscillator", "[solver]") {
+  RunSettings run;
+  run.solver = "cvode";
+  run.rtol = 1e-8;
+  run.atol = 1e-8;
+  run.t_end = 2.0;
+  RecordSettings record;
+  record.signals = {"X"};
+  record.interval = 0.01;
+  RunResult r = RunDiagramText(kOscillator, run, record);
+  std::vector<double> x = Column(r, "X"), t = Column(r, "t");
+  double worst = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) worst = std::max(worst, std::abs(x[i] - OscillatorExact(t[i])));
+  INFO("worst error " << worst << " over " << r.stats.steps << " steps");
+  CHECK(worst < static_cast<double>(r.stats.steps) * 1e-8);  // as for dopri5: sum of local errors
+}
+
+TEST_CASE("on a stiff system the BDF solver is not held to the explicit stability limit", "[solver]") {
+  // Y' = -1e5*(Y - cos(T)) follows cos(T) within 1e-5 after a fast transient. An explicit
+  // Runge-Kutta method is stable only for h*|lambda| below about 3.3 (DOPRI5's stability
+  // region on the negative real axis), so it needs at least 1e5*T/3.3 steps whatever the
+  // tolerance; BDF is A(alpha)-stable and steps by accuracy.
+  std::string json = DiagramJson(R"(
+    {"id": "c", "type": "clock", "out": "T", "unit": "s"},
+    {"id": "d", "type": "function", "out": "YD", "unit": "1/s", "expr": "-1e5*(Y - cos(T/1[s]))/1[s]"},
+    {"id": "i", "type": "integrator", "out": "Y", "unit": "1", "in": "YD", "initial": 0})");
+  RunSettings run;
+  run.rtol = 1e-6;
+  run.atol = 1e-8;
+  run.t_end = 2.0;
+  run.solver = "dopri5";
+  RunResult explicit_run = RunDiagramText(json, run);
+  run.solver = "cvode";
+  RunResult bdf_run = RunDiagramText(json, run);
+  INFO("dopri5 " << explicit_run.stats.steps << " steps, cvode " << bdf_run.stats.steps);
+  CHECK(explicit_run.stats.steps >= 1e5 * 2.0 / 3.4);
+  CHECK(bdf_run.stats.steps < explicit_run.stats.steps / 20);
+  // Y = (cos T + 1e-5 sin T)/(1 + 1e-10) after the transient: 1e-5 of cos(2) + ...
+  CHECK_THAT(FinalValue(bdf_run, "Y"), WithinAbs(std::cos(2.0) + 1e-5 * std::sin(2.0), 1e-5));
 }

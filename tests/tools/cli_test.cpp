@@ -51,7 +51,7 @@ TEST_CASE("diagram_run fails cleanly and leaves no half-written output", "[cli][
   CHECK_THAT(missing.err, Contains("/nonexistent/case.json: cannot open the file"));
   CommandResult bad_solver = RunCommand(kRun + " " + kExample + " --solver euler");
   CHECK(bad_solver.status == 1);
-  CHECK_THAT(bad_solver.err, Contains("expected rk4 or dopri5, got euler"));
+  CHECK_THAT(bad_solver.err, Contains("expected rk4, dopri5 or cvode, got euler"));
   CommandResult no_case = RunCommand(kRun);
   CHECK(no_case.status == 2);
 }
