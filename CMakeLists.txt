@@ -39,6 +39,7 @@ add_library(skidflow_engine STATIC
   engine/dopri5.cpp
   engine/cvode_stepper.cpp
   engine/simulation.cpp
+  engine/trim.cpp
   engine/output_files.cpp
   engine/summary.cpp
   engine/dot_export.cpp
@@ -61,7 +62,7 @@ add_library(skidflow_engine STATIC
   blocks/ramp.cpp
 )
 target_include_directories(skidflow_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(skidflow_engine PUBLIC nlohmann_json::nlohmann_json Boost::boost
+target_link_libraries(skidflow_engine PUBLIC nlohmann_json::nlohmann_json Boost::boost Eigen3::Eigen
   SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared)
 target_compile_options(skidflow_engine PRIVATE ${SKIDFLOW_WARNINGS})
 

@@ -7,11 +7,20 @@ namespace skidflow {
 namespace {
 class Lookup1dBlock : public Block {
  public:
-  Lookup1dBlock(std::vector<double> x, std::vector<double> y, TableEnds ends)
-      : x_(std::move(x)), y_(std::move(y)), ends_(ends) {}
+  Lookup1dBlock(std::vector<double> x, std::vector<double> y, TableEnds ends, bool derivative)
+      : x_(std::move(x)), y_(std::move(y)), ends_(ends), derivative_(derivative) {}
 
   void CalcOutput(const EvalContext& c) const override {
     double u = c.y[inputs_[0].slot];
+    if (derivative_) {
+      if (ends_ == TableEnds::kClamp && (u < x_.front() || u > x_.back())) {
+        c.y[output_slot_] = 0.0;
+        return;
+      }
+      std::size_t i = FindInterval(x_, u);
+      c.y[output_slot_] = (y_[i + 1] - y_[i]) / (x_[i + 1] - x_[i]);
+      return;
+    }
     if (ends_ == TableEnds::kClamp) {
       if (u <= x_.front()) { c.y[output_slot_] = y_.front(); return; }
       if (u >= x_.back()) { c.y[output_slot_] = y_.back(); return; }
@@ -24,11 +33,17 @@ class Lookup1dBlock : public Block {
  private:
   std::vector<double> x_, y_;
   TableEnds ends_;
+  bool derivative_;  // the slope dy/dx of the interpolant instead of y
 };
 }  // namespace
 
 std::unique_ptr<Block> MakeLookup1dBlock(BlockBuilder& builder) {
-  builder.AllowKeys({"in", "x", "y", "ends"});
+  builder.AllowKeys({"in", "x", "y", "ends", "derivative"});
+  bool derivative = false;
+  if (const Json* d = builder.reader().Get("derivative")) {
+    if (d->is_boolean()) derivative = d->get<bool>();
+    else builder.Problem("derivative", "expected true or false");
+  }
   TableAxis x, y;
   TableEnds ends = TableEnds::kClamp;
   bool ok = ReadTableAxis(builder, "x", true, 2, &x);
@@ -39,17 +54,19 @@ std::unique_ptr<Block> MakeLookup1dBlock(BlockBuilder& builder) {
                              std::to_string(x.values.size()) + " breakpoints");
     ok = false;
   }
-  if (ok && y.unit.dimension != builder.output_unit().dimension)
-    builder.Problem("y/unit", "the table's values are " + y.unit.dimension.ToString() +
-                                  " but the output is " + builder.output_unit().dimension.ToString());
-  auto block = std::make_unique<Lookup1dBlock>(x.values, y.values, ends);
+  const Dimension produced = derivative ? y.unit.dimension / x.unit.dimension : y.unit.dimension;
+  if (ok && produced != builder.output_unit().dimension)
+    builder.Problem("y/unit", std::string(derivative ? "the table's slope is " : "the table's values are ") +
+                                  produced.ToString() + " but the output is " + builder.output_unit().dimension.ToString());
+  auto block = std::make_unique<Lookup1dBlock>(x.values, y.values, ends, derivative);
   Unit in_unit;
   if (builder.AddInput(*block, "in", true, &in_unit) && ok &&
       in_unit.dimension != x.unit.dimension)
     builder.Problem("in", "the input is " + in_unit.dimension.ToString() +
                               " but the table's breakpoints are " + x.unit.dimension.ToString());
   builder.Finish(*block);
-  block->mutable_info().label = "table of " + std::to_string(x.values.size()) + " points";
+  block->mutable_info().label = std::string(derivative ? "slope of a table of " : "table of ") +
+                                std::to_string(x.values.size()) + " points";
   return block;
 }
 

@@ -1,4 +1,4 @@
-// Block type "lookup_1d". Linear interpolation in a table of one variable, with an explicit end behaviour ("ends": "clamp" or "extrapolate").
+// Block type "lookup_1d". Linear interpolation in a table of one variable, with an explicit end behaviour ("ends": "clamp" or "extrapolate"); with "derivative": true, the interpolant's slope (0 beyond clamped ends).
 #pragma once
 
 #include <memory>

@@ -54,7 +54,7 @@ Case ParseCase(const Json& json, const std::string& path) {
   Case c;
   c.path = path;
   ObjectReader top(json, Location{path, "", "", ""}, d);
-  top.AllowOnly({"name", "title", "notes", "modules", "parameters", "initial", "run", "record"});
+  top.AllowOnly({"name", "title", "notes", "modules", "parameters", "initial", "run", "record", "trim"});
   c.name = top.RequireString("name");
   c.title = top.RequireString("title");
   if (const Json* modules = top.Require("modules")) {
@@ -122,6 +122,28 @@ Case ParseCase(const Json& json, const std::string& path) {
           else c.record.signals.push_back((*s)[i].get<std::string>());
         }
     }
+  }
+  if (const Json* trim = top.Get("trim")) {
+    ObjectReader r(*trim, top.At("trim"), d);
+    r.AllowOnly({"vary", "zero"});
+    c.run.trim_where = r.where();
+    auto names = [&](const std::string& key, std::vector<std::string>& out) {
+      const Json* list = r.Require(key);
+      if (list == nullptr) return;
+      if (!list->is_array() || list->empty()) {
+        r.Problem(key, "expected a non-empty array of state signal names");
+        return;
+      }
+      for (std::size_t i = 0; i < list->size(); ++i) {
+        if (!(*list)[i].is_string()) r.Problem(key + "/" + std::to_string(i), "expected a signal name");
+        else out.push_back((*list)[i].get<std::string>());
+      }
+    };
+    names("vary", c.run.trim_vary);
+    names("zero", c.run.trim_zero);
+    if (c.run.trim_vary.size() != c.run.trim_zero.size())
+      r.Problem("", "trim needs as many states to vary (" + std::to_string(c.run.trim_vary.size()) +
+                        ") as derivatives to zero (" + std::to_string(c.run.trim_zero.size()) + ")");
   }
   d.ThrowIfAny();
   return c;

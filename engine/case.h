@@ -7,7 +7,8 @@
 //     "initial": {"brake.XP": 0.0},
 //     "run": {"solver": "dopri5", "rtol": 1e-6, "atol": 1e-9, "max_step": 0.01,
 //             "dt": 1e-4, "t_end": 10, "stop": "VF <= 1[ft/s]"},
-//     "record": {"signals": ["VF", "brake.XP"], "interval": 0.01} }
+//     "record": {"signals": ["VF", "brake.XP"], "interval": 0.01},
+//     "trim": {"vary": ["Z", "ZWM"], "zero": ["ZD", "ZWMD"]} }
 //
 // Diagram paths are relative to the case file. An instance's interface signals bind to global
 // names (by default their own names); its internal signals are prefixed "instance.".
@@ -46,6 +47,10 @@ struct RunSettings {
   double max_step = 0.0;  // dopri5, cvode: 0 means no limit
   std::string stop;       // expression over global signals, true to stop; "" for none
   Location stop_where;
+  // Static equilibrium at the start: vary the initial values of the `trim_vary` states until
+  // the derivatives of the `trim_zero` states vanish (engine/trim.h). Empty: no trim.
+  std::vector<std::string> trim_vary, trim_zero;
+  Location trim_where;
 };
 
 struct RecordSettings {

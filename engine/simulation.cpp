@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "engine/error.h"
+#include "engine/trim.h"
 
 namespace skidflow {
 
@@ -67,6 +68,7 @@ Simulation::Simulation(Model& model, const RunSettings& run, const RecordSetting
     }
   }
   d.ThrowIfAny();
+  if (!run_.trim_vary.empty()) trim_ = ResolveTrim(model_, run_.trim_vary, run_.trim_zero, run_.trim_where);
 }
 
 void Simulation::Record(double t, const double* y, Recording& recording) const {
@@ -118,6 +120,7 @@ RunResult Simulation::Run() {
   std::vector<double> y1(model_.num_signals());
   model_.InitialState(x.data());
   model_.ResetModes(t);
+  if (!trim_.vary.empty()) result.trim_iterations = Trim(model_, trim_, t, x);
   model_.Evaluate(t, x.data(), f.data());
   if (model_.UpdateModes(t, x.data())) model_.Evaluate(t, x.data(), f.data());
   Check(t, x.data(), f.data());

@@ -12,6 +12,7 @@
 #include "engine/expression_program.h"
 #include "engine/model.h"
 #include "engine/stepper.h"
+#include "engine/trim.h"
 
 namespace skidflow {
 
@@ -28,6 +29,7 @@ struct RunResult {
   StepperStats stats;
   long output_evaluations = 0;  // evaluations made for recording and locating the stop
   double wall_seconds = 0.0;
+  int trim_iterations = 0;  // Newton iterations of the starting equilibrium (0: none asked)
   std::vector<double> final_state;
   std::vector<double> final_signals;  // internal units, every slot
 };
@@ -52,6 +54,7 @@ class Simulation {
   std::vector<int> record_slots_;
   bool has_stop_ = false;
   ExpressionProgram stop_;
+  TrimProblem trim_;
   std::vector<double> x0_, f0_, x1_, f1_, scratch_x_, scratch_f_;
 };
 

@@ -29,6 +29,21 @@ TEST_CASE("a 1-D table interpolates linearly and ends as it says", "[blocks]") {
   CHECK_THAT(extra.EvaluateBlock(e, {{"S", 5.0}}), WithinRel(4000.0, 1e-14));    // slope 500 lbf/in
 }
 
+TEST_CASE("a 1-D table gives its slope when asked", "[blocks]") {
+  // Slopes of the table above: 2000 lbf/in on [0, 1], 500 lbf/in on [1, 3]; 0 beyond clamped ends.
+  std::string json = DiagramJson(R"({"id": "t", "type": "lookup_1d", "out": "K", "unit": "lbf/in", "in": "S", "ends": "clamp",
+    "derivative": true, "x": {"unit": "in", "values": [0, 1, 3]}, "y": {"unit": "kip", "values": [0, 2, 3]}})", "",
+                                 R"({"name": "S", "unit": "in"})");
+  Model m = LinkDiagramText(json);
+  const Block& b = BlockById(m, "t");
+  CHECK_THAT(m.EvaluateBlock(b, {{"S", 0.5}}), WithinRel(2000.0, 1e-14));
+  CHECK_THAT(m.EvaluateBlock(b, {{"S", 2.0}}), WithinRel(500.0, 1e-14));
+  CHECK(m.EvaluateBlock(b, {{"S", 4.0}}) == 0.0);
+  CHECK_THAT(LinkErrorOf(DiagramJson(R"({"id": "t", "type": "lookup_1d", "out": "K", "unit": "lbf", "in": "S", "ends": "clamp",
+    "derivative": true, "x": {"unit": "in", "values": [0, 1]}, "y": {"unit": "lbf", "values": [0, 2]}})", "", R"({"name": "S", "unit": "in"})")),
+             Catch::Matchers::Contains("the table's slope is lbf/in but the output is lbf"));
+}
+
 TEST_CASE("a 1-D table checks its data", "[blocks][bad-input]") {
   CHECK_THAT(LinkErrorOf(Table1d("wrap")), Contains("/blocks/0/ends: eq t: expected \"clamp\" or \"extrapolate\""));
   CHECK_THAT(LinkErrorOf(DiagramJson(R"({"id": "t", "type": "lookup_1d", "out": "F", "unit": "lbf", "in": "S", "ends": "clamp",
