@@ -124,26 +124,47 @@ Case ParseCase(const Json& json, const std::string& path) {
     }
   }
   if (const Json* trim = top.Get("trim")) {
-    ObjectReader r(*trim, top.At("trim"), d);
-    r.AllowOnly({"vary", "zero"});
-    c.run.trim_where = r.where();
-    auto names = [&](const std::string& key, std::vector<std::string>& out) {
-      const Json* list = r.Require(key);
-      if (list == nullptr) return;
-      if (!list->is_array() || list->empty()) {
-        r.Problem(key, "expected a non-empty array of state signal names");
-        return;
+    auto stage = [&](const Json& json, const Location& where) {
+      ObjectReader r(json, where, d);
+      r.AllowOnly({"vary", "zero", "guess"});
+      RunSettings::TrimStage st;
+      if (const Json* guess = r.Get("guess")) {
+        if (!guess->is_object()) r.Problem("guess", "expected an object of STATE: \"expression of signals\"");
+        else
+          for (auto it = guess->begin(); it != guess->end(); ++it) {
+            if (!it.value().is_string()) r.Problem("guess/" + it.key(), "expected an expression (a string)");
+            else st.guess.emplace_back(it.key(), it.value().get<std::string>());
+          }
       }
-      for (std::size_t i = 0; i < list->size(); ++i) {
-        if (!(*list)[i].is_string()) r.Problem(key + "/" + std::to_string(i), "expected a signal name");
-        else out.push_back((*list)[i].get<std::string>());
-      }
+      st.where = where;
+      auto names = [&](const std::string& key, std::vector<std::string>& out) {
+        const Json* list = r.Require(key);
+        if (list == nullptr) return;
+        if (!list->is_array() || list->empty()) {
+          r.Problem(key, "expected a non-empty array of state signal names");
+          return;
+        }
+        for (std::size_t i = 0; i < list->size(); ++i) {
+          if (!(*list)[i].is_string()) r.Problem(key + "/" + std::to_string(i), "expected a signal name");
+          else out.push_back((*list)[i].get<std::string>());
+        }
+      };
+      names("vary", st.vary);
+      names("zero", st.zero);
+      if (st.vary.size() != st.zero.size())
+        r.Problem("", "trim needs as many states to vary (" + std::to_string(st.vary.size()) +
+                          ") as derivatives to zero (" + std::to_string(st.zero.size()) + ")");
+      c.run.trim.push_back(st);
     };
-    names("vary", c.run.trim_vary);
-    names("zero", c.run.trim_zero);
-    if (c.run.trim_vary.size() != c.run.trim_zero.size())
-      r.Problem("", "trim needs as many states to vary (" + std::to_string(c.run.trim_vary.size()) +
-                        ") as derivatives to zero (" + std::to_string(c.run.trim_zero.size()) + ")");
+    if (trim->is_array()) {
+      for (std::size_t i = 0; i < trim->size(); ++i) {
+        Location at = top.At("trim");
+        at.pointer = PointerTo(at.pointer, i);
+        stage((*trim)[i], at);
+      }
+    } else {
+      stage(*trim, top.At("trim"));
+    }
   }
   d.ThrowIfAny();
   return c;

@@ -8,7 +8,7 @@
 //     "run": {"solver": "dopri5", "rtol": 1e-6, "atol": 1e-9, "max_step": 0.01,
 //             "dt": 1e-4, "t_end": 10, "stop": "VF <= 1[ft/s]"},
 //     "record": {"signals": ["VF", "brake.XP"], "interval": 0.01},
-//     "trim": {"vary": ["Z", "ZWM"], "zero": ["ZD", "ZWMD"]} }
+//     "trim": [{"vary": ["Z", "ZWM"], "zero": ["ZD", "ZWMD"]}] }   (stages, solved in order)
 //
 // Diagram paths are relative to the case file. An instance's interface signals bind to global
 // names (by default their own names); its internal signals are prefixed "instance.".
@@ -47,10 +47,18 @@ struct RunSettings {
   double max_step = 0.0;  // dopri5, cvode: 0 means no limit
   std::string stop;       // expression over global signals, true to stop; "" for none
   Location stop_where;
-  // Static equilibrium at the start: vary the initial values of the `trim_vary` states until
-  // the derivatives of the `trim_zero` states vanish (engine/trim.h). Empty: no trim.
-  std::vector<std::string> trim_vary, trim_zero;
-  Location trim_where;
+  // Static equilibrium at the start, in stages solved one after the other: each varies the
+  // initial values of its `vary` states until the derivatives of its `zero` states vanish
+  // (engine/trim.h). Stages let a weakly coupled part (the wheel) be solved after the part
+  // it rests on (the gear). Empty: no trim.
+  struct TrimStage {
+    std::vector<std::string> vary, zero;
+    // Starting values for the stage's Newton iteration: state name -> expression of the
+    // signals as the earlier stages left them (e.g. "WW": "VF/RUR").
+    std::vector<std::pair<std::string, std::string>> guess;
+    Location where;
+  };
+  std::vector<TrimStage> trim;
 };
 
 struct RecordSettings {

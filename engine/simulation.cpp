@@ -68,7 +68,34 @@ Simulation::Simulation(Model& model, const RunSettings& run, const RecordSetting
     }
   }
   d.ThrowIfAny();
-  if (!run_.trim_vary.empty()) trim_ = ResolveTrim(model_, run_.trim_vary, run_.trim_zero, run_.trim_where);
+  Diagnostics guesses;
+  for (const RunSettings::TrimStage& stage : run_.trim) {
+    trim_.push_back(TrimStage{ResolveTrim(model_, stage.vary, stage.zero, stage.where), {}});
+    for (const auto& [state, text] : stage.guess) {
+      Location at = stage.where;
+      at.pointer += "/guess/" + state;
+      std::vector<int> one = ResolveTrim(model_, {state}, {state}, at).vary;
+      try {
+        Expression expr(text);
+        std::vector<std::string> unknown = expr.Resolve([&](const std::string& name) -> std::optional<Expression::Binding> {
+          int slot = model_.FindSignal(name);
+          if (slot < 0) return std::nullopt;
+          return Expression::Binding{true, 0.0, slot, model_.signals()[slot].unit.dimension};
+        });
+        for (const std::string& n : unknown) guesses.Add(at, "the guess names '" + n + "', which is no signal of the case");
+        if (!unknown.empty()) continue;
+        DimensionInfo dim = expr.InferDimension();
+        const Dimension& wanted = model_.signals()[model_.FindSignal(state)].unit.dimension;
+        if (!dim.any && dim.dimension != wanted)
+          guesses.Add(at, "'" + text + "' has dimension " + dim.dimension.ToString() + " but " + state + " is " + wanted.ToString());
+        expr.FoldConstants();
+        trim_.back().guesses.emplace_back(one.front(), ExpressionProgram(expr));
+      } catch (const std::invalid_argument& e) {
+        guesses.Add(at, e.what());
+      }
+    }
+  }
+  guesses.ThrowIfAny();
 }
 
 void Simulation::Record(double t, const double* y, Recording& recording) const {
@@ -120,7 +147,15 @@ RunResult Simulation::Run() {
   std::vector<double> y1(model_.num_signals());
   model_.InitialState(x.data());
   model_.ResetModes(t);
-  if (!trim_.vary.empty()) result.trim_iterations = Trim(model_, trim_, t, x);
+  for (const TrimStage& stage : trim_) {
+    if (!stage.guesses.empty()) {
+      model_.Evaluate(t, x.data(), f.data());
+      std::vector<double> values;
+      for (const auto& [state, program] : stage.guesses) values.push_back(program.Evaluate(model_.y()));
+      for (std::size_t i = 0; i < values.size(); ++i) x[static_cast<std::size_t>(stage.guesses[i].first)] = values[i];
+    }
+    result.trim_iterations += Trim(model_, stage, t, x);
+  }
   model_.Evaluate(t, x.data(), f.data());
   if (model_.UpdateModes(t, x.data())) model_.Evaluate(t, x.data(), f.data());
   Check(t, x.data(), f.data());

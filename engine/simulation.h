@@ -54,7 +54,10 @@ class Simulation {
   std::vector<int> record_slots_;
   bool has_stop_ = false;
   ExpressionProgram stop_;
-  TrimProblem trim_;
+  struct TrimStage : TrimProblem {
+    std::vector<std::pair<int, ExpressionProgram>> guesses;  // state index, starting value
+  };
+  std::vector<TrimStage> trim_;  // solved in order
   std::vector<double> x0_, f0_, x1_, f1_, scratch_x_, scratch_f_;
 };
 

@@ -13,6 +13,7 @@ Json RunSummaryJson(const Model& model, const Case& the_case, const RunResult& r
   s["derivative_evaluations"] = result.stats.evaluations;
   s["output_evaluations"] = result.output_evaluations;
   s["wall_time_s"] = result.wall_seconds;
+  s["trim_iterations"] = result.trim_iterations;
   s["real_time_factor"] = result.wall_seconds > 0 ? (result.t_final - the_case.run.t_start) / result.wall_seconds : 0.0;
   Json finals = Json::object();
   const Recording& r = result.recording;
@@ -34,6 +35,8 @@ std::string RunSummaryText(const Json& s) {
          std::to_string(s["rejected_steps"].get<long>()) + ", derivative evaluations " +
          std::to_string(s["derivative_evaluations"].get<long>()) + " (+" +
          std::to_string(s["output_evaluations"].get<long>()) + " for output)\n";
+  if (s["trim_iterations"].get<int>() > 0)
+    out += "  started in static equilibrium (trim: " + std::to_string(s["trim_iterations"].get<int>()) + " Newton iterations)\n";
   out += "  wall time " + FormatNumber(s["wall_time_s"].get<double>(), 4) + " s, real-time factor " +
          FormatNumber(s["real_time_factor"].get<double>(), 4) + "\n";
   out += "  final values:\n";

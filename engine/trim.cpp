@@ -48,7 +48,16 @@ int Trim(Model& model, const TrimProblem& problem, double t, std::vector<double>
   Eigen::VectorXd r(n), r2(n);
   Eigen::MatrixXd jacobian(n, n);
   residual(x, r);
-  for (int iteration = 1; iteration <= 50; ++iteration) {
+  // Residuals mix units (in/s^2, rad/s^2): the merit function weighs each by its Jacobian
+  // row, i.e. measures it as the change of the varied states that would cancel it.
+  Eigen::VectorXd weight = Eigen::VectorXd::Ones(n);
+  auto merit = [&](const Eigen::VectorXd& v) { return v.cwiseProduct(weight).norm(); };
+  // Levenberg-Marquardt: Newton's step where the model is near linear, a short gradient step
+  // where it saturates (a tire's friction far from its creep region), the weights keeping the
+  // residuals comparable.
+  double lambda = 1e-3;
+  double initial_merit = -1.0;
+  for (int iteration = 1; iteration <= 200; ++iteration) {
     // Forward differences, a relative step on each varied state.
     for (int j = 0; j < n; ++j) {
       std::vector<double> probe = x;
@@ -58,31 +67,48 @@ int Trim(Model& model, const TrimProblem& problem, double t, std::vector<double>
       residual(probe, r2);
       jacobian.col(j) = (r2 - r) / h;
     }
-    Eigen::VectorXd step = jacobian.colPivHouseholderQr().solve(-r);
-    if (!step.allFinite())
-      throw SimulationError(t, "trim: the equilibrium equations are singular at the starting point");
-    // Damped Newton: halve the step until the residual falls (lookup tables have kinks).
-    double norm = r.norm();
-    double scale = 1.0;
-    std::vector<double> trial = x;
-    for (int k = 0; k < 30; ++k, scale *= 0.5) {
+    if (iteration == 1)
+      for (int i = 0; i < n; ++i) {
+        double row = jacobian.row(i).cwiseAbs().maxCoeff();
+        weight(i) = row > 0.0 ? 1.0 / row : 1.0;
+      }
+    const Eigen::MatrixXd wj = weight.asDiagonal() * jacobian;
+    const Eigen::VectorXd wr = r.cwiseProduct(weight);
+    const Eigen::MatrixXd normal = wj.transpose() * wj;
+    const Eigen::VectorXd gradient = wj.transpose() * wr;
+    const double before = merit(r);
+    if (initial_merit < 0.0) initial_merit = before;
+    bool accepted = false;
+    Eigen::VectorXd step;
+    std::vector<double> trial;
+    for (int k = 0; k < 40 && !accepted; ++k) {
+      Eigen::MatrixXd damped = normal;
+      for (int j = 0; j < n; ++j) damped(j, j) += lambda * std::max(normal(j, j), 1e-30);
+      step = damped.ldlt().solve(-gradient);
+      if (!step.allFinite())
+        throw SimulationError(t, "trim: the equilibrium equations are singular at the starting point");
       trial = x;
-      for (int j = 0; j < n; ++j) trial[static_cast<std::size_t>(problem.vary[j])] += scale * step(j);
+      for (int j = 0; j < n; ++j) trial[static_cast<std::size_t>(problem.vary[j])] += step(j);
       residual(trial, r2);
-      if (r2.allFinite() && r2.norm() < norm) break;
+      accepted = r2.allFinite() && merit(r2) < before;
+      lambda = accepted ? std::max(lambda / 3.0, 1e-12) : lambda * 4.0;
     }
-    bool small_step = true;
-    for (int j = 0; j < n; ++j) {
-      double u = trial[static_cast<std::size_t>(problem.vary[j])];
-      small_step = small_step && std::abs(scale * step(j)) <= 1e-12 * std::max(1.0, std::abs(u));
-    }
+    if (!accepted) break;  // no descent: reported below with the residuals
     x = trial;
     r = r2;
-    if (small_step || r.norm() == 0.0) return iteration;
+    bool small_step = true;
+    for (int j = 0; j < n; ++j) {
+      double u = x[static_cast<std::size_t>(problem.vary[j])];
+      small_step = small_step && std::abs(step(j)) <= 1e-11 * std::max(1.0, std::abs(u));
+    }
+    // Converged: the residual is below what the states can resolve, or the step negligible
+    // with the residual a millionth of where it started.
+    if (merit(r) <= 1e-12 || (small_step && merit(r) <= 1e-6 * initial_merit)) return iteration;
   }
   std::string values;
   for (int i = 0; i < n; ++i) values += (i ? ", " : "") + FormatNumber(r(i));
-  throw SimulationError(t, "trim: no equilibrium found in 50 Newton iterations; residual derivatives " + values);
+  throw SimulationError(t, "trim: no equilibrium found (Newton stalled or ran out of iterations); residual derivatives " +
+                              values + "; try starting values nearer the equilibrium");
 }
 
 }  // namespace skidflow
