@@ -18,6 +18,7 @@ add_executable(skidflow_tests
   engine/repository_test.cpp
   diagrams/brake_test.cpp
   diagrams/hydraulics_test.cpp
+  diagrams/flywheel_test.cpp
   blocks/sources_test.cpp
   blocks/function_test.cpp
   blocks/integrators_test.cpp

@@ -93,3 +93,19 @@ TEST_CASE("diagram_dot renders SVG when graphviz is installed", "[cli]") {
   std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   CHECK_THAT(content, Contains("<svg"));
 }
+
+TEST_CASE("the spin-up case runs and plot_mu_slip.py draws its mu-slip curve", "[cli][flywheel]") {
+  std::string csv = WriteTemp("spinup.csv", ""), png = WriteTemp("spinup.png", "");
+  CommandResult run = RunCommand(kRun + " " + SourcePath("cases/flywheel_spinup.json") + " --out " + csv);
+  REQUIRE(run.status == 0);
+  if (RunCommand("/usr/bin/python3 -c 'import matplotlib'").status != 0) {
+    WARN("python3-matplotlib is not installed; the plot is not drawn");
+    return;
+  }
+  CommandResult plot = RunCommand(SourcePath("tools/plot_mu_slip.py") + " " + csv + " " + png);
+  CHECK(plot.status == 0);
+  std::ifstream in(png, std::ios::binary);
+  char magic[4] = {};
+  in.read(magic, 4);
+  CHECK(std::string(magic + 1, 3) == "PNG");
+}
