@@ -19,6 +19,7 @@ add_executable(skidflow_tests
   diagrams/brake_test.cpp
   diagrams/hydraulics_test.cpp
   diagrams/flywheel_test.cpp
+  diagrams/antiskid_test.cpp
   blocks/sources_test.cpp
   blocks/function_test.cpp
   blocks/integrators_test.cpp

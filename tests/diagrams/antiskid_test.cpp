@@ -1,0 +1,222 @@
+// The antiskid chain: wheel speed sensor (§III.5), on-off electrical and mechanical control
+// (§III.6b), modulated control (§III.6a) and the control valves (§III.7, §III.6b).
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "tests/test_support.h"
+
+using namespace skidflow;
+using namespace skidflow::test;
+using Catch::Matchers::WithinAbs;
+using Catch::Matchers::WithinRel;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kG = 386.08858;
+const double kV0 = 150 * 1852 / 0.0254 / 3600;  // 150 kt in in/s
+const double kWW0 = kV0 / 22.3;
+
+Model LinkAlone(const std::string& diagram) {
+  LinkOptions options;
+  options.open_inputs = true;
+  return Link(SingleDiagramCase(SourcePath(diagram)), options);
+}
+
+std::string Module(const std::string& instance, const std::string& diagram, const std::string& extra = "") {
+  return R"({"instance": ")" + instance + R"(", "diagram": ")" + SourcePath(diagram) + "\"" + extra + "}";
+}
+
+// Scripted wheel (150 kt, 0.3 g, one 3 g skid of 0.2 s at 1 s) -> sensor -> controller.
+RunResult RunController(const std::string& controller) {
+  std::string text = R"({"name": "c", "title": "controller on a scripted skid", "modules": [)" +
+                     Module("wheel", "diagrams/examples/wheel_speed_script.json") + "," +
+                     Module("sensor", "diagrams/sensor_wheel_speed.json") + "," +
+                     Module("ctl", "diagrams/control/" + controller + ".json") + R"(],
+    "run": {"solver": "dopri5", "rtol": 1e-7, "atol": 1e-9, "max_step": 0.001, "t_end": 2.0},
+    "record": {"signals": ["WW", "VWM", "REL", "IV", "VGND"], "interval": 0.0005}})";
+  return RunCaseText(text, {"sensor.WW0=" + std::to_string(kWW0), "ctl." + std::string(controller == "on_off_mechanical" ? "WW0=" + std::to_string(kWW0) : "VREF0=150 kt")});
+}
+
+std::vector<double> Transitions(const RunResult& r) {
+  std::vector<double> t = Column(r, "t"), rel = Column(r, "REL"), out;
+  for (std::size_t i = 1; i < t.size(); ++i)
+    if (rel[i] != rel[i - 1]) out.push_back(t[i]);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("sensor, controller and valve equations at hand-computed points", "[antiskid][equations]") {
+  Model s = LinkAlone("diagrams/sensor_wheel_speed.json");
+  // 5.1: 100 teeth at 100 rad/s: 100*100/(2*pi) = 1591.5 Hz; 5.2: 0.002 V/Hz -> 3.183 V;
+  // below the 150 rpm cut-off (250 Hz) nothing; 5.6 back to speed: 3.183/0.002*2*pi/100*22.3 = 2230 in/s.
+  CHECK_THAT(s.EvaluateBlock(BlockById(s, "5.1"), {{"WW", 100.0}}), WithinRel(100 * 100 / (2 * kPi), 1e-12));
+  const double volt = 1 / (4.4482216152605 * 0.0254);  // 1 V in internal units, lbf*in/(s*A)
+  CHECK_THAT(s.EvaluateBlock(BlockById(s, "5.2"), {{"FSENS", 1591.55}}), WithinRel(3.1831 * volt, 1e-12));
+  CHECK(s.EvaluateBlock(BlockById(s, "5.2"), {{"FSENS", 200.0}}) == 0.0);
+  double vsens = 3.1831 * volt;
+  CHECK_THAT(s.EvaluateBlock(BlockById(s, "5.6"), {{"VSENS", vsens}}), WithinRel(3.1831 / 0.002 * 2 * kPi / 100 * 22.3, 1e-6));
+
+  Model e = LinkAlone("diagrams/control/on_off_electrical.json");
+  // 6b.2: (2900 - 3000)/0.02 = -5000 in/s^2.
+  CHECK_THAT(e.EvaluateBlock(BlockById(e, "6b.2"), {{"VWM", 2900.0}, {"VWL", 3000.0}}), WithinRel(-5000.0, 1e-12));
+  // 6b.3: falling faster than AREF = 0.8 g is held at -0.8 g.
+  CHECK_THAT(e.EvaluateBlock(BlockById(e, "6b.3"), {{"VWM", 2000.0}, {"VREF", 3000.0}}), WithinRel(-0.8 * kG, 1e-9));
+  // 6b.5: deceleration past 2.5 g (-1000 in/s^2 < -965) with the timer at 0: set (1).
+  CHECK(e.EvaluateBlock(BlockById(e, "6b.5"), {{"ACT", 1.0}, {"ADEC", -1000.0}, {"VWM", 3000.0}, {"VREF", 3000.0}, {"XT", 0.0}}) == 1.0);
+  CHECK(e.EvaluateBlock(BlockById(e, "6b.5"), {{"ACT", 1.0}, {"ADEC", -100.0}, {"VWM", 2990.0}, {"VREF", 3000.0}, {"XT", 1.0}}) == -1.0);
+  CHECK(e.EvaluateBlock(BlockById(e, "6b.5"), {{"ACT", 1.0}, {"ADEC", -100.0}, {"VWM", 2990.0}, {"VREF", 3000.0}, {"XT", 0.5}}) == 0.0);
+
+  Model m = LinkAlone("diagrams/control/on_off_mechanical.json");
+  // 6b.12: overrunning, the flywheel slips at ATH = 2.5 g/22 in = 43.87 rad/s^2 while the
+  // wheel slows at 60: DW grows at 16.13 rad/s^2. Engaged and following: relaxes.
+  double ath = 2.5 * kG / 22;
+  CHECK_THAT(m.EvaluateBlock(BlockById(m, "6b.12"), {{"OVR", 0.001}, {"WWD", -60.0}, {"DW", 0.0}}), WithinRel(60 - ath, 1e-12));
+  CHECK_THAT(m.EvaluateBlock(BlockById(m, "6b.12"), {{"OVR", 0.0}, {"WWD", -5.0}, {"DW", 0.01}}), WithinRel(-0.01 / 0.002, 1e-12));
+
+  Model c = LinkAlone("diagrams/control/modulated.json");
+  // 6a.2: 3000 - 2800 - 120 = 80 in/s; 6a.3: charge 2 V/in * 80 = 160 V/s; discharge -10 V/s.
+  CHECK_THAT(c.EvaluateBlock(BlockById(c, "6a.2"), {{"VREF", 3000.0}, {"VWM", 2800.0}}), WithinRel(80.0, 1e-12));
+  CHECK_THAT(c.EvaluateBlock(BlockById(c, "6a.3"), {{"E", 80.0}}), WithinRel(160.0 * volt, 1e-12));
+  CHECK_THAT(c.EvaluateBlock(BlockById(c, "6a.3"), {{"E", -1.0}}), WithinRel(-10.0 * volt, 1e-12));
+  // 6a.7: amplifier modes: 10 mA/V * (-1 V) cut-off (0); 5 V linear (1); 20 V saturated (2).
+  CHECK(c.EvaluateBlock(BlockById(c, "6a.7"), {{"UAMP", -1.0 * volt}}) == 0.0);
+  CHECK(c.EvaluateBlock(BlockById(c, "6a.7"), {{"UAMP", 5.0 * volt}}) == 1.0);
+  CHECK(c.EvaluateBlock(BlockById(c, "6a.7"), {{"UAMP", 20.0 * volt}}) == 2.0);
+
+  Model v = LinkAlone("diagrams/valves/valve_two_stage.json");
+  // 7.1: 1500 - 30 psi/mA * 20 mA = 900 psi; never below return.
+  CHECK_THAT(v.EvaluateBlock(BlockById(v, "7.1"), {{"PMV", 1500.0}, {"IV", 0.020}}), WithinRel(900.0, 1e-12));
+  CHECK_THAT(v.EvaluateBlock(BlockById(v, "7.1"), {{"PMV", 1500.0}, {"IV", 0.100}}), WithinRel(50.0, 1e-12));
+  // 7.5-7.6: half stroke opens half the inlet, the return shut.
+  CHECK_THAT(v.EvaluateBlock(BlockById(v, "7.5"), {{"X2", 0.01}}), WithinRel(0.005, 1e-12));
+  CHECK(v.EvaluateBlock(BlockById(v, "7.6"), {{"X2", 0.01}}) == 0.0);
+}
+
+TEST_CASE("each controller releases within its stated detection time, reapplies after recovery, never chatters", "[antiskid]") {
+  // Stated detection times (each diagram's notes): electrical 39 ms (deceleration through
+  // the sensor filter and differentiator), mechanical 55 ms (overrun angle), modulated
+  // 0.14 s + the sensor's 10 ms (slip-velocity threshold). The skid begins at 1.0 s; the
+  // wheel is back with the airplane at 1.32 s.
+  struct Expected {
+    std::string controller;
+    double detection, tolerance;
+  };
+  for (const Expected& x : {Expected{"on_off_electrical", 0.039, 0.005}, Expected{"on_off_mechanical", 0.055, 0.008},
+                            Expected{"modulated", 0.135, 0.015}}) {
+    INFO(x.controller);
+    RunResult r = RunController(x.controller);
+    std::vector<double> edges = Transitions(r);
+    REQUIRE(edges.size() >= 2);
+    // No release during the steady 0.3 g rolling before the skid: the first edge is the skid.
+    CHECK_THAT(edges.front() - 1.0, WithinAbs(x.detection, x.tolerance));
+    // The last edge is a reapplication, after the wheel's worst point (1.2 s), and the rest
+    // of the run (to 2 s, steady rolling) holds applied: no chatter.
+    CHECK(edges.size() % 2 == 0);
+    CHECK(edges.back() > 1.2);
+    CHECK(edges.back() < 1.4);
+    CHECK(FinalValue(r, "REL") == 0.0);
+  }
+}
+
+namespace {
+// Controller/valve/hydraulics chain on the brake, the wheel scripted: supply 1500 psi.
+std::string ChainCase(const std::string& controller, const std::string& valve, const std::string& source) {
+  std::string modules;
+  if (source == "script")
+    modules = Module("wheel", "diagrams/examples/wheel_speed_script.json") + "," + Module("sensor", "diagrams/sensor_wheel_speed.json") +
+              "," + Module("ctl", "diagrams/control/" + controller + ".json") + ",";
+  else
+    modules = Module("current", "diagrams/examples/current_bench.json") + "," +
+              Module("spin", "diagrams/examples/brake_drive.json", R"(, "bind": {"PB": "PB_BENCH", "WB": "WW"}, "parameters": {"W0": 136})") + ",";
+  modules += Module("supply", "diagrams/examples/supply_pressure.json", R"(, "parameters": {"PSUP": 1500})") + "," +
+             Module("valve", "diagrams/valves/" + valve + ".json") + "," + Module("line", "diagrams/hydraulics/line_option_c.json") + "," +
+             Module("brake", "diagrams/brake.json", R"(, "bind": {"WB": "WW"})");
+  return R"({"name": "chain", "title": "antiskid chain", "modules": [)" + modules + R"(],
+    "run": {"solver": "cvode", "rtol": 1e-6, "atol": 1e-8, "max_step": 0.001, "t_end": T_END},
+    "record": {"signals": ["PB", "PCV", "IV"], "interval": 0.0005}})";
+}
+std::string WithEnd(std::string text, double t_end) {
+  text.replace(text.find("T_END"), 5, std::to_string(t_end));
+  return text;
+}
+}  // namespace
+
+TEST_CASE("two-stage valve: step response and bandwidth with the F-111 line and brake", "[antiskid][valve]") {
+  // Hand: with its pressure feedback the valve holds PCV at PCMD = PMV - KPI*IV: a 20 mA step
+  // at 0.6 s (the brake filled) takes the brake from 1500 to 900 psi.
+  RunResult step = RunCaseText(WithEnd(ChainCase("", "valve_two_stage", "current"), 1.0), {"current.ISTEP=20 mA", "current.TSTEP=0.6"});
+  CHECK_THAT(FinalValue(step, "PB"), WithinRel(900.0, 0.01));
+  std::vector<double> t = Column(step, "t"), pb = Column(step, "PB");
+  double t10 = 0, t90 = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i] < 0.6) continue;
+    if (t10 == 0 && pb[i] <= 1500 - 0.1 * 600) t10 = t[i];
+    if (t90 == 0 && pb[i] <= 1500 - 0.9 * 600) t90 = t[i];
+  }
+  double rise = t90 - t10;
+  // Frequency response of PB to a 2 mA current sine about 20 mA: the -3 dB frequency.
+  std::vector<double> freqs = {2, 5, 10, 20, 40, 80, 160}, ratio;
+  for (double f : freqs) {
+    double settle = 0.6, t_end = settle + 6.0 / f;
+    RunResult r = RunCaseText(WithEnd(ChainCase("", "valve_two_stage", "current"), t_end),
+                              {"current.I0=20 mA", "current.I1=2 mA", "current.FI=" + std::to_string(f), "current.TSTEP=100"});
+    std::vector<double> ta = Column(r, "t"), pa = Column(r, "PB"), tt, pp;
+    for (std::size_t i = 0; i < ta.size(); ++i)
+      if (ta[i] >= settle) { tt.push_back(ta[i]); pp.push_back(pa[i]); }
+    ratio.push_back(FitSinusoid(tt, pp, 2 * kPi * f).amplitude / (30.0 * 2.0));
+  }
+  CHECK_THAT(ratio.front(), WithinRel(1.0, 0.05));  // at 2 cps the gain is KPI's 30 psi/mA
+  double bandwidth = 0;
+  for (std::size_t i = 1; i < freqs.size() && bandwidth == 0; ++i)
+    if (ratio[i] < std::sqrt(0.5))  // interpolate in log frequency
+      bandwidth = freqs[i - 1] * std::pow(freqs[i] / freqs[i - 1], (ratio[i - 1] - std::sqrt(0.5)) / (ratio[i - 1] - ratio[i]));
+  INFO("rise time 10-90 % " << rise * 1000 << " ms; -3 dB at " << bandwidth << " cps; gains " << ratio[0] << " " << ratio[1] << " "
+       << ratio[2] << " " << ratio[3] << " " << ratio[4] << " " << ratio[5] << " " << ratio[6]);
+  REQUIRE(bandwidth > 0);
+  // A response whose step rises in t_r has a bandwidth near 0.35/t_r (first order; the
+  // textbook rule); with the line's resonance in the loop, within a factor 3 of it.
+  CHECK(bandwidth > 0.35 / rise / 3);
+  CHECK(bandwidth < 0.35 / rise * 3);
+}
+
+TEST_CASE("pressure-bias memory: after a skid, reapplication starts below the pressure at which it began", "[antiskid]") {
+  // Modulated controller, two-stage valve, F-111 line and brake at 1500 psi; the wheel scripted
+  // through one skid. The capacitor keeps part of the pressure off after the skid.
+  RunResult r = RunCaseText(WithEnd(ChainCase("modulated", "valve_two_stage", "script"), 1.8),
+                            {"sensor.WW0=" + std::to_string(kWW0), "ctl.VREF0=150 kt"});
+  std::vector<double> t = Column(r, "t"), pb = Column(r, "PB"), iv = Column(r, "IV");
+  RunResult rel_run = r;
+  double onset = 0, reapply = 0;
+  std::size_t i_onset = 0, i_reapply = 0;
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    if (i_onset == 0 && t[i] > 0.9 && iv[i] > 0) i_onset = i;
+    if (i_onset && !i_reapply && t[i] > 1.25 && iv[i] < iv[i - 1]) i_reapply = i;  // past the skid, the bias discharging
+  }
+  REQUIRE(i_onset > 0);
+  REQUIRE(i_reapply > 0);
+  onset = pb[i_onset];
+  reapply = pb[i_reapply];
+  INFO("brake pressure at skid onset " << onset << " psi (t = " << t[i_onset] << " s), at reapplication " << reapply
+       << " psi (t = " << t[i_reapply] << " s)");
+  CHECK(reapply < onset - 100.0);
+  // 0.1 s after, the slowly discharging bias still holds it below the onset pressure.
+  std::size_t later = std::min(t.size() - 1, i_reapply + 200);
+  CHECK(pb[later] < onset);
+}
+
+TEST_CASE("on-off chain: the solenoid valve dumps the brake and reapplies it", "[antiskid][valve]") {
+  RunResult r = RunCaseText(WithEnd(ChainCase("on_off_electrical", "valve_solenoid", "script"), 1.8),
+                            {"sensor.WW0=" + std::to_string(kWW0), "ctl.VREF0=150 kt"});
+  std::vector<double> t = Column(r, "t"), pb = Column(r, "PB");
+  double before = 0, lowest = 1e9;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i] > 0.9 && t[i] < 1.0) before = pb[i];
+    if (t[i] > 1.0 && t[i] < 1.35) lowest = std::min(lowest, pb[i]);
+  }
+  INFO("before the skid " << before << " psi, lowest in the release " << lowest << " psi, at the end " << FinalValue(r, "PB"));
+  CHECK_THAT(before, WithinRel(1500.0, 0.01));
+  CHECK(lowest < 0.5 * before);            // the dump takes most of the pressure off
+  CHECK_THAT(FinalValue(r, "PB"), WithinRel(1500.0, 0.01));  // and the reapplication restores it
+}
