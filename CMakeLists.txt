@@ -40,6 +40,7 @@ add_library(skidflow_engine STATIC
   engine/cvode_stepper.cpp
   engine/simulation.cpp
   engine/trim.cpp
+  engine/metrics.cpp
   engine/output_files.cpp
   engine/summary.cpp
   engine/dot_export.cpp

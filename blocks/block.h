@@ -72,7 +72,8 @@ class Block {
   // Restores the mode a run starts in (t is the start time).
   virtual void ResetMode(double /*t*/) {}
   // Between steps: sets the mode from the current signals (and may project the state back
-  // inside a limit). Returns true if the mode or the state changed.
+  // inside a limit). Returns true if the mode changed, so that the derivative must be
+  // evaluated again and a multistep solver restarted; a projection alone does not count.
   virtual bool UpdateMode(double /*t*/, double* /*x*/, const double* /*y*/) { return false; }
   // The earliest time after t at which the block changes abruptly by itself (a step
   // source's switching time), so that the solver can land on it; infinity if none.

@@ -35,7 +35,6 @@ class LimitedIntegratorBlock : public Block {
     double& state = x[state_index_];
     double u = y[inputs_[0].slot];
     Mode before = mode_;
-    double state_before = state;
     if (state >= upper_) {
       state = upper_;
       mode_ = u > 0.0 ? Mode::kUpper : Mode::kFree;
@@ -45,7 +44,9 @@ class LimitedIntegratorBlock : public Block {
     } else {
       mode_ = Mode::kFree;
     }
-    return mode_ != before || state != state_before;
+    // A projection back onto the limit it reached only removes a step's overshoot; the
+    // derivative changes only with the mode, so only a mode change restarts the solver.
+    return mode_ != before;
   }
 
  private:

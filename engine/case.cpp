@@ -54,7 +54,8 @@ Case ParseCase(const Json& json, const std::string& path) {
   Case c;
   c.path = path;
   ObjectReader top(json, Location{path, "", "", ""}, d);
-  top.AllowOnly({"name", "title", "notes", "modules", "parameters", "initial", "run", "record", "trim"});
+  top.AllowOnly({"name", "title", "notes", "modules", "parameters", "initial", "run", "record", "trim", "metrics"});
+  if (const Json* m = top.Get("metrics")) c.metrics = ParseMetrics(*m, top.At("metrics"), path, d);
   c.name = top.RequireString("name");
   c.title = top.RequireString("title");
   if (const Json* modules = top.Require("modules")) {

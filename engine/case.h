@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "engine/json_file.h"
+#include "engine/metrics.h"
 
 namespace skidflow {
 
@@ -74,6 +75,7 @@ struct Case {
   std::vector<ValueOverride> initial;     // global signal name of a stateful block's output
   RunSettings run;
   RecordSettings record;
+  std::vector<MetricSpec> metrics;
 };
 
 Case LoadCase(const std::string& path);

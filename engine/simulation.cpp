@@ -28,7 +28,8 @@ class Simulation::System : public OdeSystem {
   Model& model_;
 };
 
-Simulation::Simulation(Model& model, const RunSettings& run, const RecordSettings& record)
+Simulation::Simulation(Model& model, const RunSettings& run, const RecordSettings& record,
+                       const std::vector<MetricSpec>& metrics)
     : model_(model), run_(run), record_(record) {
   Diagnostics d;
   if (record_.signals.empty()) {
@@ -96,6 +97,11 @@ Simulation::Simulation(Model& model, const RunSettings& run, const RecordSetting
     }
   }
   guesses.ThrowIfAny();
+  if (!metrics.empty()) {
+    std::vector<std::string> recorded;
+    for (int slot : record_slots_) recorded.push_back(model_.signals()[slot].name);
+    metrics_ = std::make_unique<Metrics>(model_, metrics, recorded, record_.interval);
+  }
 }
 
 void Simulation::Record(double t, const double* y, Recording& recording) const {
@@ -160,6 +166,7 @@ RunResult Simulation::Run() {
   if (model_.UpdateModes(t, x.data())) model_.Evaluate(t, x.data(), f.data());
   Check(t, x.data(), f.data());
   Record(t, model_.y(), rec);
+  if (metrics_) metrics_->Update(t, model_.y());
   const double interval = record_.interval;
   long next_record = 1;
   result.stop_reason = "end time";
@@ -208,6 +215,7 @@ RunResult Simulation::Run() {
       ++result.output_evaluations;
       t = t_end_of_step;
       Record(t, model_.y(), rec);
+      if (metrics_) metrics_->Update(t, model_.y());
       result.t_final = t;
       break;
     }
@@ -225,9 +233,11 @@ RunResult Simulation::Run() {
       Record(t, model_.y(), rec);
       if (on_record_time) ++next_record;
     }
+    if (metrics_) metrics_->Update(t, model_.y());
     result.t_final = t;
   }
   result.stats = stepper->stats();
+  if (metrics_) result.metrics = metrics_->Finish(rec.rows);
   result.final_state = x;
   result.final_signals.assign(model_.y(), model_.y() + model_.num_signals());
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

@@ -32,12 +32,14 @@ struct RunResult {
   int trim_iterations = 0;  // Newton iterations of the starting equilibrium (0: none asked)
   std::vector<double> final_state;
   std::vector<double> final_signals;  // internal units, every slot
+  std::vector<MetricValue> metrics;
 };
 
 class Simulation {
  public:
   // Compiles the stop condition and resolves the recorded signals; throws InputError.
-  Simulation(Model& model, const RunSettings& run, const RecordSettings& record);
+  Simulation(Model& model, const RunSettings& run, const RecordSettings& record,
+             const std::vector<MetricSpec>& metrics = {});
   RunResult Run();
 
  private:
@@ -58,6 +60,7 @@ class Simulation {
     std::vector<std::pair<int, ExpressionProgram>> guesses;  // state index, starting value
   };
   std::vector<TrimStage> trim_;  // solved in order
+  std::unique_ptr<Metrics> metrics_;
   std::vector<double> x0_, f0_, x1_, f1_, scratch_x_, scratch_f_;
 };
 

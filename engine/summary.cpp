@@ -23,6 +23,10 @@ Json RunSummaryJson(const Model& model, const Case& the_case, const RunResult& r
     finals[r.names[i]] = {{"value", u.FromInternal(result.final_signals[slot])}, {"unit", u.text}};
   }
   s["final_values"] = finals;
+  Json metrics = Json::object();
+  for (const MetricValue& m : result.metrics)
+    metrics[m.id] = {{"name", m.name}, {"value", m.value}, {"unit", m.unit.text}};
+  s["metrics"] = metrics;
   return s;
 }
 
@@ -39,6 +43,12 @@ std::string RunSummaryText(const Json& s) {
     out += "  started in static equilibrium (trim: " + std::to_string(s["trim_iterations"].get<int>()) + " Newton iterations)\n";
   out += "  wall time " + FormatNumber(s["wall_time_s"].get<double>(), 4) + " s, real-time factor " +
          FormatNumber(s["real_time_factor"].get<double>(), 4) + "\n";
+  if (!s["metrics"].empty()) {
+    out += "  results:\n";
+    for (auto it = s["metrics"].begin(); it != s["metrics"].end(); ++it)
+      out += "    " + it.value()["name"].get<std::string>() + " = " + FormatNumber(it.value()["value"].get<double>(), 6) +
+             " " + it.value()["unit"].get<std::string>() + "\n";
+  }
   out += "  final values:\n";
   for (auto it = s["final_values"].begin(); it != s["final_values"].end(); ++it)
     out += "    " + it.key() + " = " + FormatNumber(it.value()["value"].get<double>(), 8) + " " +

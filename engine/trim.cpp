@@ -58,6 +58,7 @@ int Trim(Model& model, const TrimProblem& problem, double t, std::vector<double>
   double lambda = 1e-3;
   double initial_merit = -1.0;
   for (int iteration = 1; iteration <= 200; ++iteration) {
+    if (r.norm() == 0.0 || (iteration > 1 && merit(r) <= 1e-12)) return iteration - 1;  // already there
     // Forward differences, a relative step on each varied state.
     for (int j = 0; j < n; ++j) {
       std::vector<double> probe = x;

@@ -129,7 +129,7 @@ RunResult RunCaseText(const std::string& json, const std::vector<std::string>& s
   LinkOptions options;
   for (const std::string& s : sets) options.overrides.push_back(ParseSetArgument(s));
   Model model = Link(c, options);
-  return Simulation(model, c.run, c.record).Run();
+  return Simulation(model, c.run, c.record, c.metrics).Run();
 }
 
 }  // namespace skidflow::test

@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
     Model model = Link(c, options);
     std::string unchecked = UncheckedBlocksText(model);
     if (!unchecked.empty()) std::cout << unchecked;
-    Simulation simulation(model, c.run, c.record);
+    Simulation simulation(model, c.run, c.record, c.metrics);
     RunResult result = simulation.Run();
     Json summary = RunSummaryJson(model, c, result);
     if (!out_path.empty()) WriteFileAtomically(out_path, RecordingToCsv(result.recording));

@@ -1,0 +1,277 @@
+#include "engine/metrics.h"
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <numbers>
+
+#include "engine/error.h"
+
+namespace skidflow {
+
+namespace {
+const char* const kTakes[] = {"initial", "final", "max", "min", "mean", "integral",
+                              "rising_count", "rising_rate", "dominant_frequency", "expr"};
+
+std::string ResolveRelative(const std::string& case_path, const std::string& path) {
+  std::filesystem::path p(path);
+  if (p.is_absolute()) return path;
+  return (std::filesystem::path(case_path).parent_path() / p).lexically_normal().string();
+}
+}  // namespace
+
+std::vector<MetricSpec> ParseMetrics(const Json& value, const Location& where, const std::string& case_path,
+                                     Diagnostics& d) {
+  Json list = value;
+  Location at = where;
+  if (value.is_string()) {
+    std::string path = ResolveRelative(case_path, value.get<std::string>());
+    try {
+      list = LoadJsonFile(path);
+    } catch (const InputError& e) {
+      for (const Problem& p : e.problems()) d.Add(p.where, p.message);
+      return {};
+    }
+    at = Location{path, "", "", ""};
+  }
+  std::vector<MetricSpec> specs;
+  if (!list.is_array()) {
+    d.Add(at, "expected an array of metrics (or the path of a JSON file holding one)");
+    return specs;
+  }
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    Location item = at;
+    item.pointer = PointerTo(at.pointer, i);
+    ObjectReader r(list[i], item, d);
+    r.AllowOnly({"id", "name", "signal", "take", "expr", "while", "unit", "level", "description"});
+    MetricSpec s;
+    s.where = item;
+    s.id = r.RequireString("id");
+    s.name = r.OptionalString("name", s.id);
+    s.take = r.RequireString("take");
+    s.signal = r.OptionalString("signal");
+    s.expr = r.OptionalString("expr");
+    s.when = r.OptionalString("while");
+    s.unit_text = r.OptionalString("unit", "1");
+    s.level = r.OptionalNumber("level", 0.0);
+    r.OptionalString("description");
+    bool known = false;
+    for (const char* t : kTakes) known = known || s.take == t;
+    if (!s.take.empty() && !known) {
+      std::string list_text;
+      for (const char* t : kTakes) list_text += (list_text.empty() ? "" : ", ") + std::string(t);
+      r.Problem("take", "unknown take '" + s.take + "' (known: " + list_text + ")");
+    }
+    if (s.take == "expr" && s.expr.empty()) r.Problem("", "a metric taken as expr needs an \"expr\"");
+    if (s.take != "expr" && !s.take.empty() && s.signal.empty()) r.Problem("", "a metric needs the \"signal\" it is taken of");
+    if (r.ok()) specs.push_back(s);
+  }
+  return specs;
+}
+
+struct Metrics::Item {
+  MetricSpec spec;
+  Unit unit;
+  Dimension dimension;  // of the result
+  bool is_time = false;  // the signal is the time "t"
+  ExpressionProgram value;  // the signal, or an expression of signals
+  int column = -1;      // column in the recording, for dominant_frequency
+  bool has_when = false;
+  ExpressionProgram when;
+  std::unique_ptr<Expression> expr;  // for take == expr, over earlier metrics
+  ExpressionProgram expr_program;
+  // accumulators
+  bool started = false, active_before = false, below = true;
+  double initial = 0, last = 0, max = -std::numeric_limits<double>::infinity();
+  double min = std::numeric_limits<double>::infinity(), integral = 0, active_time = 0;
+  double last_t = 0, last_y = 0, first_cross = 0, last_cross = 0;
+  long crossings = 0;
+};
+
+Metrics::~Metrics() = default;
+
+Metrics::Metrics(const Model& model, const std::vector<MetricSpec>& specs, const std::vector<std::string>& recorded,
+                 double record_interval) {
+  Diagnostics d;
+  std::vector<Dimension> earlier;
+  for (const MetricSpec& s : specs) {
+    auto item = std::make_unique<Item>();
+    item->spec = s;
+    try {
+      item->unit = ParseUnit(s.unit_text);
+    } catch (const std::invalid_argument& e) {
+      d.Add(s.where, e.what());
+      continue;
+    }
+    Dimension signal_dimension = Dimension::Time();
+    auto signal_resolver = [&](const std::string& name) -> std::optional<Expression::Binding> {
+      int slot = model.FindSignal(name);
+      if (slot < 0) return std::nullopt;
+      return Expression::Binding{true, 0.0, slot, model.signals()[slot].unit.dimension};
+    };
+    try {
+      if (s.take != "expr") {
+        item->is_time = s.signal == "t";
+        if (!item->is_time) {
+          Expression e(s.signal);
+          std::vector<std::string> unknown = e.Resolve(signal_resolver);
+          for (const std::string& n : unknown) d.Add(s.where, "metric " + s.id + ": no signal '" + n + "'");
+          if (!unknown.empty()) continue;
+          DimensionInfo dim = e.InferDimension();
+          signal_dimension = dim.dimension;
+          e.FoldConstants();
+          item->value = ExpressionProgram(e);
+        }
+      }
+      if (!s.when.empty()) {
+        Expression w(s.when);
+        std::vector<std::string> unknown = w.Resolve(signal_resolver);
+        for (const std::string& n : unknown) d.Add(s.where, "metric " + s.id + ": the while condition names '" + n + "', no signal");
+        if (unknown.empty()) {
+          w.InferDimension();
+          w.FoldConstants();
+          item->when = ExpressionProgram(w);
+          item->has_when = true;
+        }
+      }
+      if (s.take == "integral") item->dimension = signal_dimension * Dimension::Time();
+      else if (s.take == "rising_count") item->dimension = Dimension();
+      else if (s.take == "rising_rate" || s.take == "dominant_frequency") item->dimension = Dimension() / Dimension::Time();
+      else if (s.take == "expr") {
+        item->expr = std::make_unique<Expression>(s.expr);
+        std::vector<std::string> unknown = item->expr->Resolve([&](const std::string& name) -> std::optional<Expression::Binding> {
+          for (std::size_t k = 0; k < items_.size(); ++k)
+            if (items_[k]->spec.id == name) return Expression::Binding{true, 0.0, static_cast<int>(k), items_[k]->dimension};
+          return std::nullopt;
+        });
+        for (const std::string& n : unknown) d.Add(s.where, "metric " + s.id + ": '" + n + "' is no metric defined before it");
+        if (!unknown.empty()) continue;
+        DimensionInfo dim = item->expr->InferDimension();
+        item->dimension = dim.any ? item->unit.dimension : dim.dimension;
+        item->expr->FoldConstants();
+        item->expr_program = ExpressionProgram(*item->expr);
+      } else {
+        item->dimension = signal_dimension;
+      }
+    } catch (const std::invalid_argument& e) {
+      d.Add(s.where, "metric " + s.id + ": " + e.what());
+      continue;
+    }
+    if (s.take == "dominant_frequency") {
+      for (std::size_t k = 0; k < recorded.size(); ++k)
+        if (recorded[k] == s.signal) item->column = static_cast<int>(k) + 1;
+      if (item->column < 0 || !(record_interval > 0.0))
+        d.Add(s.where, "metric " + s.id + ": a dominant frequency needs '" + s.signal + "' recorded at an interval");
+    }
+    if (item->dimension != item->unit.dimension)
+      d.Add(s.where, "metric " + s.id + " is " + item->dimension.ToString() + " but its unit " + item->unit.text + " is " +
+                         item->unit.dimension.ToString());
+    items_.push_back(std::move(item));
+  }
+  d.ThrowIfAny();
+}
+
+void Metrics::Update(double t, const double* y) {
+  for (auto& p : items_) {
+    Item& m = *p;
+    if (m.spec.take == "expr" || m.spec.take == "dominant_frequency") continue;
+    double v = m.is_time ? t : m.value.Evaluate(y);
+    bool active = !m.has_when || m.when.Evaluate(y) != 0.0;
+    if (!m.started) {
+      m.started = true;
+      m.initial = v;
+    } else if (active && m.active_before) {
+      double dt = t - m.last_t;
+      m.integral += 0.5 * (v + m.last_y) * dt;
+      m.active_time += dt;
+    }
+    if (active) {
+      m.max = std::max(m.max, v);
+      m.min = std::min(m.min, v);
+      bool below = v < m.spec.level;
+      if (m.below && !below && m.active_before) {
+        if (m.crossings == 0) m.first_cross = t;
+        m.last_cross = t;
+        ++m.crossings;
+      }
+      m.below = below;
+    }
+    m.last = v;
+    m.last_t = t;
+    m.last_y = v;
+    m.active_before = active;
+  }
+}
+
+namespace {
+// The frequency of the largest spectral peak of a uniformly sampled series, its mean and
+// linear trend removed, between f_min (or two cycles over the record) and the Nyquist frequency.
+double DominantFrequency(const std::vector<double>& t, const std::vector<double>& y, double f_min) {
+  const std::size_t n = t.size();
+  if (n < 8) return 0.0;
+  double st = 0, sy = 0, stt = 0, sty = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    st += t[i]; sy += y[i]; stt += t[i] * t[i]; sty += t[i] * y[i];
+  }
+  double nn = static_cast<double>(n);
+  double slope = (nn * sty - st * sy) / (nn * stt - st * st), offset = (sy - slope * st) / nn;
+  std::vector<double> r(n);
+  for (std::size_t i = 0; i < n; ++i) r[i] = y[i] - offset - slope * t[i];
+  const double span = t.back() - t.front(), dt = span / (nn - 1);
+  const double f_lo = std::max(2.0 / span, f_min), f_hi = 0.5 / dt;
+  auto power = [&](double f) {
+    double c = 0, s = 0, w = 2 * std::numbers::pi * f;
+    for (std::size_t i = 0; i < n; ++i) {
+      c += r[i] * std::cos(w * t[i]);
+      s += r[i] * std::sin(w * t[i]);
+    }
+    return c * c + s * s;
+  };
+  // A grid of half the frequency resolution 1/span, then a golden refinement at the peak.
+  double best_f = f_lo, best_p = -1;
+  const double step = 0.5 / span;
+  for (double f = f_lo; f <= f_hi; f += step) {
+    double p = power(f);
+    if (p > best_p) { best_p = p; best_f = f; }
+  }
+  double a = std::max(f_lo, best_f - step), b = std::min(f_hi, best_f + step);
+  for (int k = 0; k < 40; ++k) {
+    double m1 = b - (b - a) / 1.618033988749895, m2 = a + (b - a) / 1.618033988749895;
+    if (power(m1) > power(m2)) b = m2; else a = m1;
+  }
+  return 0.5 * (a + b);
+}
+}  // namespace
+
+std::vector<MetricValue> Metrics::Finish(const std::vector<std::vector<double>>& rows) const {
+  std::vector<double> values(items_.size(), 0.0);
+  std::vector<MetricValue> out;
+  for (std::size_t k = 0; k < items_.size(); ++k) {
+    const Item& m = *items_[k];
+    const std::string& take = m.spec.take;
+    double v = 0.0;
+    if (take == "initial") v = m.initial;
+    else if (take == "final") v = m.last;
+    else if (take == "max") v = m.max;
+    else if (take == "min") v = m.min;
+    else if (take == "mean") v = m.active_time > 0 ? m.integral / m.active_time : m.last;
+    else if (take == "integral") v = m.integral;
+    else if (take == "rising_count") v = static_cast<double>(m.crossings);
+    else if (take == "rising_rate") v = m.crossings > 1 ? static_cast<double>(m.crossings - 1) / (m.last_cross - m.first_cross) : 0.0;
+    else if (take == "dominant_frequency") {
+      std::vector<double> t, y;
+      for (const auto& row : rows) {
+        t.push_back(row[0]);
+        y.push_back(row[static_cast<std::size_t>(m.column)]);
+      }
+      v = DominantFrequency(t, y, m.spec.level);
+    } else if (take == "expr") {
+      v = m.expr_program.Evaluate(values.data());
+    }
+    values[k] = v;
+    out.push_back(MetricValue{m.spec.id, m.spec.name, m.unit.FromInternal(values[k]), m.unit});
+  }
+  return out;
+}
+
+}  // namespace skidflow

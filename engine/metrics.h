@@ -1,0 +1,58 @@
+// The numbers an analyst asks of a run (stopping distance, peak pressure, skid cycles, the
+// gear load's dominant frequency, the energy balance), declared in the case as metrics of its
+// signals and computed on every accepted step, so that they do not depend on the recording.
+//
+//   {"id": "DIST", "name": "stopping distance", "signal": "XF", "take": "final", "unit": "ft"}
+//   "signal" is a signal's name, "t", or an expression of signals ("FF*VF").
+//   takes: initial, final, max, min, mean (time average), integral, rising_count (crossings of
+//   "level" upward), rising_rate (their mean frequency), dominant_frequency (of the recorded
+//   signal, its mean and trend removed, at or above "level" Hz), expr (an expression of earlier metrics' ids).
+//   "while": an expression of signals; the metric accumulates only while it holds.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/expression_program.h"
+#include "engine/json_file.h"
+#include "engine/model.h"
+
+namespace skidflow {
+
+struct MetricSpec {
+  std::string id, name, signal, take, expr, when, unit_text;
+  double level = 0.0;
+  Location where;
+};
+
+// Reads a "metrics" value: an inline array, or a path (relative to the case) to a JSON file
+// holding the array. Problems are added to `diagnostics`.
+std::vector<MetricSpec> ParseMetrics(const Json& value, const Location& where, const std::string& case_path,
+                                     Diagnostics& diagnostics);
+
+struct MetricValue {
+  std::string id, name;
+  double value;  // in `unit`
+  Unit unit;
+};
+
+class Metrics {
+ public:
+  // Resolves signals, units and expressions against the model; throws InputError.
+  Metrics(const Model& model, const std::vector<MetricSpec>& specs, const std::vector<std::string>& recorded,
+          double record_interval);
+  ~Metrics();
+  // Called at the start and after every accepted step with the signals at t.
+  void Update(double t, const double* y);
+  // Finishes the run: `recording_columns[i]` is the recorded series of recorded[i] (with "t"
+  // first), for dominant frequencies.
+  std::vector<MetricValue> Finish(const std::vector<std::vector<double>>& rows) const;
+  bool empty() const { return items_.empty(); }
+
+ private:
+  struct Item;
+  std::vector<std::unique_ptr<Item>> items_;
+};
+
+}  // namespace skidflow
