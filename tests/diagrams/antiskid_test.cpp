@@ -96,25 +96,38 @@ TEST_CASE("sensor, controller and valve equations at hand-computed points", "[an
 
 TEST_CASE("each controller releases within its stated detection time, reapplies after recovery, never chatters", "[antiskid]") {
   // Stated detection times (each diagram's notes): electrical 39 ms (deceleration through
-  // the sensor filter and differentiator), mechanical 55 ms (overrun angle), modulated
-  // 0.14 s + the sensor's 10 ms (slip-velocity threshold). The skid begins at 1.0 s; the
-  // wheel is back with the airplane at 1.32 s.
+  // the sensor filter and differentiator), mechanical 101 ms (overrun angle through the
+  // device's 20 ms acceleration filter), modulated 0.14 s + the sensor's 10 ms (slip-velocity
+  // threshold). The skid begins at 1.0 s, is deepest at 1.2 s, and the wheel is back with the
+  // airplane at 1.32 s.
   struct Expected {
     std::string controller;
     double detection, tolerance;
+    double recovered_deficit;  // the most the wheel may lag the ground (in/s) when it reapplies
   };
-  for (const Expected& x : {Expected{"on_off_electrical", 0.039, 0.005}, Expected{"on_off_mechanical", 0.055, 0.008},
-                            Expected{"modulated", 0.135, 0.015}}) {
+  for (const Expected& x : {Expected{"on_off_electrical", 0.039, 0.005, 0.06 * kV0},
+                            Expected{"on_off_mechanical", 0.101, 0.008, 1e9},
+                            Expected{"modulated", 0.135, 0.015, 150.0}}) {
     INFO(x.controller);
     RunResult r = RunController(x.controller);
     std::vector<double> edges = Transitions(r);
     REQUIRE(edges.size() >= 2);
     // No release during the steady 0.3 g rolling before the skid: the first edge is the skid.
     CHECK_THAT(edges.front() - 1.0, WithinAbs(x.detection, x.tolerance));
-    // The last edge is a reapplication, after the wheel's worst point (1.2 s), and the rest
-    // of the run (to 2 s, steady rolling) holds applied: no chatter.
+    // Every reapplication comes once the wheel has recovered by the controller's criterion:
+    // electrical, the measured speed back above 95 % of the reference (the wheel within about
+    // 6 % of the ground, with the sensor's lag); modulated, the slip velocity back under its
+    // 10 ft/s threshold; mechanical, the wheel re-accelerating after its worst point.
+    std::vector<double> t = Column(r, "t"), ww = Column(r, "WW"), vg = Column(r, "VGND");
+    for (std::size_t k = 1; k < edges.size(); k += 2) {
+      std::size_t i = static_cast<std::size_t>(std::lower_bound(t.begin(), t.end(), edges[k]) - t.begin());
+      INFO("reapplication at " << edges[k] << " s");
+      CHECK(vg[i] - ww[i] * 22.3 <= x.recovered_deficit);
+      if (x.controller == "on_off_mechanical") CHECK(edges[k] > 1.2);
+    }
+    // The last edge is a reapplication, and the rest of the run (to 2 s, steady rolling)
+    // holds applied: no chatter.
     CHECK(edges.size() % 2 == 0);
-    CHECK(edges.back() > 1.2);
     CHECK(edges.back() < 1.4);
     CHECK(FinalValue(r, "REL") == 0.0);
   }

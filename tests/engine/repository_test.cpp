@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "engine/error.h"
+#include "engine/json_file.h"
 #include "engine/linker.h"
 #include "tests/test_support.h"
 
@@ -35,6 +36,7 @@ TEST_CASE("every case in the repository links and is dimensionally consistent", 
   REQUIRE_FALSE(files.empty());
   for (const std::string& file : files) {
     INFO(file);
+    if (LoadJsonFile(file).is_array()) continue;  // a metrics list, checked by the cases naming it
     try {
       Case c = LoadCase(file);
       Model model = Link(c);
