@@ -109,3 +109,22 @@ TEST_CASE("the spin-up case runs and plot_mu_slip.py draws its mu-slip curve", "
   in.read(magic, 4);
   CHECK(std::string(magic + 1, 3) == "PNG");
 }
+
+TEST_CASE("the README's main job runs and plot_strip_chart.py draws its strip chart", "[cli][f111]") {
+  // The first 2 s of the default F-111 case, to keep the test short.
+  std::string csv = WriteTemp("f111.csv", ""), summary = WriteTemp("f111.json", "");
+  std::string png = WriteTemp("f111.png", ""), svg = WriteTemp("f111.svg", "");
+  CommandResult run = RunCommand(kRun + " " + SourcePath("cases/f111_flywheel_modulated.json") + " --t-end 2 --out " + csv +
+                                 " --summary " + summary);
+  REQUIRE(run.status == 0);
+  CHECK_THAT(run.out, Contains("stopping distance = ") && Contains("antiskid efficiency") && Contains("energy balance residual"));
+  if (RunCommand("/usr/bin/python3 -c 'import matplotlib'").status != 0) {
+    WARN("python3-matplotlib is not installed; the strip chart is not drawn");
+    return;
+  }
+  CommandResult plot = RunCommand(SourcePath("tools/plot_strip_chart.py") + " " + csv + " " + png + " " + svg);
+  CHECK(plot.status == 0);
+  std::ifstream in(svg);
+  std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  CHECK_THAT(content, Contains("<svg"));
+}

@@ -1,0 +1,106 @@
+// The F-111 flywheel total system (report Figure 64): each variant against physical bounds
+// and the energy balance, the ordering of variants, and convergence. The expected values are
+// bounds from hand calculations, never the program's own numbers.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <functional>
+
+#include "tests/test_support.h"
+
+using namespace skidflow;
+using namespace skidflow::test;
+using Catch::Matchers::WithinAbs;
+
+namespace {
+
+constexpr double kG = 386.08858;
+const double kVref = 140 * 1852 / 0.0254 / 3600;  // in/s
+
+struct Stop {
+  RunResult result;
+  std::map<std::string, double> m;  // metrics by id, in their units
+};
+
+Stop RunF111(const std::string& variant, int surface, const std::function<void(Case&)>& modify = {}) {
+  Case c = LoadCase(SourcePath("cases/f111_flywheel_" + variant + ".json"));
+  if (modify) modify(c);
+  LinkOptions options;
+  options.overrides.push_back(ParseSetArgument("runway.SURFACE=" + std::to_string(surface)));
+  Model model = Link(c, options);
+  Stop s{Simulation(model, c.run, c.record, c.metrics).Run(), {}};
+  for (const MetricValue& v : s.result.metrics) s.m[v.id] = v.value;
+  return s;
+}
+
+// The shortest stop physics allows from 140 kt to 1 ft/s, in ft: the tire at the top of its
+// friction curve all the way (MU0, an upper bound of the runway's friction), with the load on
+// the tire reduced by lift and the aerodynamic drag helping, thrust opposing. With
+// a(v) = (A + k*v^2)/WAT, A = MU0*(WGEAR + WWV*g) - FTH, k = CAD - MU0*CAL:
+// x = WAT/(2k) * ln((A + k*V0^2)/(A + k*V1^2)) (the airplane diagram's values).
+double DistanceBound(double mu0) {
+  const double wgear = 26500, wwv = 1.667, wat = wgear / kG + wwv;
+  const double cal = 0.3 * wgear / (kVref * kVref), cad = 0.08 * wgear / (kVref * kVref), fth = 0.02 * wgear;
+  const double a = mu0 * (wgear + wwv * kG) - fth, k = cad - mu0 * cal, v0 = kVref, v1 = 12.0;
+  return wat / (2 * k) * std::log((a + k * v0 * v0) / (a + k * v1 * v1)) / 12.0;
+}
+
+void CheckPhysics(const Stop& s, double mu0, bool antiskid) {
+  INFO("distance " << s.m.at("DIST") << " ft (bound " << DistanceBound(mu0) << "), efficiency " << s.m.at("EFF")
+                   << ", cycles " << s.m.at("CYCLES") << ", energy residual " << s.m.at("CLOSE") << " %");
+  CHECK(s.m.at("DIST") > DistanceBound(mu0));
+  CHECK(s.m.at("EFF") > 0.0);
+  CHECK(s.m.at("EFF") < 1.0);
+  CHECK(std::abs(s.m.at("CLOSE")) < 1.0);  // percent
+  if (!antiskid) CHECK(s.m.at("CYCLES") == 0.0);
+}
+
+}  // namespace
+
+TEST_CASE("F-111 flywheel stops: the physical bound on the shortest stop", "[f111]") {
+  // Hand check of the bound itself at MU0 = 0.8: about 1240 ft.
+  CHECK_THAT(DistanceBound(0.8), WithinAbs(1240.0, 5.0));
+}
+
+TEST_CASE("F-111 flywheel, modulated, dry and wet", "[f111]") {
+  Stop dry = RunF111("modulated", 1), wet = RunF111("modulated", 2);
+  CHECK(dry.result.stop_reason == "stop condition 'VF <= 1[ft/s]'");
+  CHECK(wet.result.stop_reason == "stop condition 'VF <= 1[ft/s]'");
+  CheckPhysics(dry, 0.80, true);
+  CheckPhysics(wet, 0.75, true);
+  CHECK(wet.m.at("DIST") > dry.m.at("DIST"));  // less friction, a longer stop
+  CHECK(wet.m.at("CYCLES") > 0.0);             // the brake can skid the wet tire: antiskid acts
+}
+
+TEST_CASE("F-111 flywheel, on-off electrical, dry", "[f111]") {
+  Stop dry = RunF111("on_off_electrical", 1);
+  CHECK(dry.result.stop_reason == "stop condition 'VF <= 1[ft/s]'");
+  CheckPhysics(dry, 0.80, true);
+}
+
+TEST_CASE("F-111 flywheel, on-off mechanical, dry", "[f111]") {
+  Stop dry = RunF111("on_off_mechanical", 1);
+  CHECK(dry.result.stop_reason == "stop condition 'VF <= 1[ft/s]'");
+  CheckPhysics(dry, 0.80, true);
+}
+
+TEST_CASE("F-111 flywheel, no antiskid: on the wet runway the wheel locks and the stop is longer", "[f111]") {
+  Stop dry = RunF111("no_antiskid", 1);
+  CheckPhysics(dry, 0.80, false);
+  // Wet: the locked tire slides at the skid friction; by the modulated stop's end it is still
+  // going, and its slip reaches a full skid.
+  Stop modulated = RunF111("modulated", 2);
+  Stop locked = RunF111("no_antiskid", 2, [&](Case& c) { c.run.t_end = modulated.m.at("TSTOP"); });
+  CHECK(locked.m.at("SRMAX") > 0.95);
+  CHECK(locked.m.at("VEND") > 5.0);  // kt, still moving when the modulated airplane has stopped
+  CHECK(locked.m.at("EFF") < modulated.m.at("EFF"));
+}
+
+TEST_CASE("F-111 flywheel stop converges: ten times tighter tolerance moves it less than 0.1 %", "[f111]") {
+  Stop base = RunF111("modulated", 1);
+  Stop tight = RunF111("modulated", 1, [](Case& c) {
+    c.run.rtol /= 10;
+    c.run.atol /= 10;
+  });
+  INFO("distance " << base.m.at("DIST") << " ft at rtol 1e-6, " << tight.m.at("DIST") << " ft at 1e-7");
+  CHECK(std::abs(tight.m.at("DIST") - base.m.at("DIST")) < 1e-3 * base.m.at("DIST"));
+}
