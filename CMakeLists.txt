@@ -75,14 +75,23 @@ add_executable(diagram_dot tools/diagram_dot.cpp)
 target_link_libraries(diagram_dot PRIVATE skidflow_engine CLI11::CLI11)
 target_compile_options(diagram_dot PRIVATE ${SKIDFLOW_WARNINGS})
 
-include(CTest)
-if(BUILD_TESTING)
-  add_subdirectory(tests)
-endif()
 
 # Benchmarks (Google Benchmark, libbenchmark-dev): speed is measured here, never in tests.
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
   add_executable(bench_blocks tools/bench/block_eval_bench.cpp)
   target_link_libraries(bench_blocks PRIVATE skidflow_engine benchmark::benchmark)
+endif()
+
+add_library(skidflow_twin STATIC tools/bench/twin_brake_line.cpp)
+target_link_libraries(skidflow_twin PUBLIC skidflow_engine)
+if(benchmark_FOUND)
+  add_executable(bench_engine tools/bench/engine_vs_twin_bench.cpp)
+  target_link_libraries(bench_engine PRIVATE skidflow_twin benchmark::benchmark)
+  target_compile_definitions(bench_engine PRIVATE SKIDFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
 endif()

@@ -27,7 +27,8 @@ add_executable(skidflow_tests
   blocks/lookup_test.cpp
   blocks/nonlinear_test.cpp
   tools/cli_test.cpp
+  tools/twin_test.cpp
 )
-target_link_libraries(skidflow_tests PRIVATE skidflow_test_main)
+target_link_libraries(skidflow_tests PRIVATE skidflow_test_main skidflow_twin)
 add_dependencies(skidflow_tests diagram_run diagram_dot)
 catch_discover_tests(skidflow_tests)

@@ -1,0 +1,123 @@
+// Engine overhead and end-to-end speed. Run: build/bench_engine
+//  - one derivative evaluation of the brake on line option c: the engine's linked diagrams
+//    against the hand-written twin (tools/bench/twin_brake_line.h), same state, same work;
+//  - a 0.05 s fixed-step RK4 run of both, same step;
+//  - one derivative evaluation of the whole default F-111 flywheel case;
+//  - the default F-111 stop end to end, with its real-time factor, steps and evaluations.
+#include <benchmark/benchmark.h>
+
+#include <string>
+#include <vector>
+
+#include "engine/case.h"
+#include "engine/linker.h"
+#include "engine/rk4.h"
+#include "engine/simulation.h"
+#include "tools/bench/twin_brake_line.h"
+
+using namespace skidflow;
+
+namespace {
+
+const std::string kRoot = SKIDFLOW_SOURCE_DIR;
+
+class ModelSystem : public OdeSystem {
+ public:
+  explicit ModelSystem(Model& m) : m_(m) {}
+  int size() const override { return m_.num_states(); }
+  void Derivative(double t, const double* x, double* xdot) override { m_.Evaluate(t, x, xdot); }
+
+ private:
+  Model& m_;
+};
+
+void BM_EngineDerivative_BrakeLine(benchmark::State& state) {
+  Case c = LoadCase(kRoot + "/cases/examples/brake_line_c.json");
+  Model model = Link(c);
+  std::vector<double> x(model.num_states()), xdot(model.num_states());
+  model.InitialState(x.data());
+  model.ResetModes(0.0);
+  for (auto _ : state) {
+    model.Evaluate(0.01, x.data(), xdot.data());
+    benchmark::DoNotOptimize(xdot.data());
+  }
+}
+BENCHMARK(BM_EngineDerivative_BrakeLine);
+
+void BM_TwinDerivative_BrakeLine(benchmark::State& state) {
+  bench::BrakeLineTwin twin(1500, 0.01, 100);
+  std::vector<double> x(bench::BrakeLineTwin::kStates), xdot(bench::BrakeLineTwin::kStates);
+  twin.InitialState(x.data());
+  for (auto _ : state) {
+    twin.Derivative(0.01, x.data(), xdot.data());
+    benchmark::DoNotOptimize(xdot.data());
+  }
+}
+BENCHMARK(BM_TwinDerivative_BrakeLine);
+
+void Rk4Run(OdeSystem& system, std::vector<double>& x, double t_end, double dt) {
+  Rk4Stepper stepper(dt, system.size());
+  std::vector<double> f(x.size());
+  double t = 0.0;
+  system.Derivative(t, x.data(), f.data());
+  while (t < t_end) stepper.Step(system, t, x, f, t_end);
+}
+
+void BM_EngineRk4Run_BrakeLine(benchmark::State& state) {
+  Case c = LoadCase(kRoot + "/cases/examples/brake_line_c.json");
+  Model model = Link(c);
+  ModelSystem system(model);
+  for (auto _ : state) {
+    std::vector<double> x(model.num_states());
+    model.InitialState(x.data());
+    model.ResetModes(0.0);
+    Rk4Run(system, x, 0.05, 2e-6);
+    benchmark::DoNotOptimize(x.data());
+  }
+}
+BENCHMARK(BM_EngineRk4Run_BrakeLine)->Unit(benchmark::kMillisecond);
+
+void BM_TwinRk4Run_BrakeLine(benchmark::State& state) {
+  bench::BrakeLineTwin twin(1500, 0.01, 100);
+  for (auto _ : state) {
+    std::vector<double> x(bench::BrakeLineTwin::kStates);
+    twin.InitialState(x.data());
+    Rk4Run(twin, x, 0.05, 2e-6);
+    benchmark::DoNotOptimize(x.data());
+  }
+}
+BENCHMARK(BM_TwinRk4Run_BrakeLine)->Unit(benchmark::kMillisecond);
+
+void BM_F111Derivative(benchmark::State& state) {
+  Case c = LoadCase(kRoot + "/cases/f111_flywheel_modulated.json");
+  Model model = Link(c);
+  std::vector<double> x(model.num_states()), xdot(model.num_states());
+  model.InitialState(x.data());
+  model.ResetModes(0.0);
+  for (auto _ : state) {
+    model.Evaluate(0.0, x.data(), xdot.data());
+    benchmark::DoNotOptimize(xdot.data());
+  }
+  state.counters["blocks"] = static_cast<double>(model.blocks().size());
+  state.counters["states"] = model.num_states();
+}
+BENCHMARK(BM_F111Derivative);
+
+void BM_F111Stop(benchmark::State& state) {
+  Case c = LoadCase(kRoot + "/cases/f111_flywheel_modulated.json");
+  RunResult last;
+  for (auto _ : state) {
+    Model model = Link(c);
+    last = Simulation(model, c.run, c.record, c.metrics).Run();
+  }
+  state.counters["real_time_factor"] = last.t_final / last.wall_seconds;
+  state.counters["simulated_s"] = last.t_final;
+  state.counters["steps"] = static_cast<double>(last.stats.steps);
+  state.counters["rejected"] = static_cast<double>(last.stats.rejected);
+  state.counters["evaluations"] = static_cast<double>(last.stats.evaluations);
+}
+BENCHMARK(BM_F111Stop)->Unit(benchmark::kSecond)->Iterations(1);
+
+}  // namespace
+
+BENCHMARK_MAIN();
