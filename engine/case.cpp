@@ -2,18 +2,11 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <filesystem>
 #include <set>
 
 namespace skidflow {
 
 namespace {
-
-std::string ResolveRelative(const std::string& case_path, const std::string& path) {
-  std::filesystem::path p(path);
-  if (p.is_absolute()) return path;
-  return (std::filesystem::path(case_path).parent_path() / p).lexically_normal().string();
-}
 
 bool IsValueSpec(const Json& v) {
   if (v.is_number()) return true;
@@ -72,7 +65,7 @@ Case ParseCase(const Json& json, const std::string& path) {
         m.name = r.RequireString("instance");
         m.where = at;
         std::string diagram = r.RequireString("diagram");
-        if (!diagram.empty()) m.diagram_path = ResolveRelative(path, diagram);
+        if (!diagram.empty()) m.diagram_path = PathRelativeTo(path, diagram);
         if (!m.name.empty() && !names.insert(m.name).second)
           r.Problem("instance", "instance name '" + m.name + "' is used twice");
         if (m.name.find('.') != std::string::npos)

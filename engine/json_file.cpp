@@ -1,5 +1,6 @@
 #include "engine/json_file.h"
 
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -43,6 +44,12 @@ void Advance(std::vector<Frame>& frames) {
 }
 
 }  // namespace
+
+std::string PathRelativeTo(const std::string& file, const std::string& path) {
+  std::filesystem::path p(path);
+  if (p.is_absolute()) return path;
+  return (std::filesystem::path(file).parent_path() / p).lexically_normal().string();
+}
 
 std::string PointerTo(const std::string& pointer, const std::string& key) {
   std::string escaped;

@@ -19,6 +19,10 @@ Json LoadJsonFile(const std::string& path);
 // The same for text already in memory; `name` stands for the file in messages.
 Json ParseJsonText(const std::string& text, const std::string& name);
 
+// A path written in an input file, taken relative to that file's folder (absolute paths as
+// they are).
+std::string PathRelativeTo(const std::string& file, const std::string& path);
+
 // Appends a key or index to a JSON pointer ("/blocks" + 3 = "/blocks/3").
 std::string PointerTo(const std::string& pointer, const std::string& key);
 std::string PointerTo(const std::string& pointer, std::size_t index);

@@ -1,7 +1,6 @@
 #include "engine/metrics.h"
 
 #include <cmath>
-#include <filesystem>
 #include <limits>
 #include <numbers>
 
@@ -13,11 +12,6 @@ namespace {
 const char* const kTakes[] = {"initial", "final", "max", "min", "mean", "integral",
                               "rising_count", "rising_rate", "dominant_frequency", "expr"};
 
-std::string ResolveRelative(const std::string& case_path, const std::string& path) {
-  std::filesystem::path p(path);
-  if (p.is_absolute()) return path;
-  return (std::filesystem::path(case_path).parent_path() / p).lexically_normal().string();
-}
 }  // namespace
 
 std::vector<MetricSpec> ParseMetrics(const Json& value, const Location& where, const std::string& case_path,
@@ -25,7 +19,7 @@ std::vector<MetricSpec> ParseMetrics(const Json& value, const Location& where, c
   Json list = value;
   Location at = where;
   if (value.is_string()) {
-    std::string path = ResolveRelative(case_path, value.get<std::string>());
+    std::string path = PathRelativeTo(case_path, value.get<std::string>());
     try {
       list = LoadJsonFile(path);
     } catch (const InputError& e) {

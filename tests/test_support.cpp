@@ -48,6 +48,12 @@ Model LinkDiagramText(const std::string& json, bool open_inputs) {
   return Link(SingleDiagramCase(WriteTemp("diagram.json", json)), options);
 }
 
+Model LinkDiagramFile(const std::string& relative_path) {
+  LinkOptions options;
+  options.open_inputs = true;
+  return Link(SingleDiagramCase(SourcePath(relative_path)), options);
+}
+
 std::string LinkErrorOf(const std::string& json, bool open_inputs) {
   try {
     LinkDiagramText(json, open_inputs);

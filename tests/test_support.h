@@ -18,6 +18,8 @@ std::string SourcePath(const std::string& relative);
 // Links a diagram given as JSON text, alone; with open inputs, its interface inputs are
 // external signals the test sets.
 Model LinkDiagramText(const std::string& json, bool open_inputs = true);
+// Links a repository diagram (a path relative to the repository) alone, its inputs open.
+Model LinkDiagramFile(const std::string& relative_path);
 // The message of the InputError that linking the diagram raises ("" if it links).
 std::string LinkErrorOf(const std::string& json, bool open_inputs = true);
 // Runs a diagram alone (it must have no open inputs) with these settings.

@@ -17,12 +17,6 @@ constexpr double kG = 386.08858;
 const double kV0 = 150 * 1852 / 0.0254 / 3600;  // 150 kt in in/s
 const double kWW0 = kV0 / 22.3;
 
-Model LinkAlone(const std::string& diagram) {
-  LinkOptions options;
-  options.open_inputs = true;
-  return Link(SingleDiagramCase(SourcePath(diagram)), options);
-}
-
 std::string Module(const std::string& instance, const std::string& diagram, const std::string& extra = "") {
   return R"({"instance": ")" + instance + R"(", "diagram": ")" + SourcePath(diagram) + "\"" + extra + "}";
 }
@@ -48,7 +42,7 @@ std::vector<double> Transitions(const RunResult& r) {
 }  // namespace
 
 TEST_CASE("sensor, controller and valve equations at hand-computed points", "[antiskid][equations]") {
-  Model s = LinkAlone("diagrams/sensor_wheel_speed.json");
+  Model s = LinkDiagramFile("diagrams/sensor_wheel_speed.json");
   // 5.1: 100 teeth at 100 rad/s: 100*100/(2*pi) = 1591.5 Hz; 5.2: 0.002 V/Hz -> 3.183 V;
   // below the 150 rpm cut-off (250 Hz) nothing; 5.6 back to speed: 3.183/0.002*2*pi/100*22.3 = 2230 in/s.
   CHECK_THAT(s.EvaluateBlock(BlockById(s, "5.1"), {{"WW", 100.0}}), WithinRel(100 * 100 / (2 * kPi), 1e-12));
@@ -58,7 +52,7 @@ TEST_CASE("sensor, controller and valve equations at hand-computed points", "[an
   double vsens = 3.1831 * volt;
   CHECK_THAT(s.EvaluateBlock(BlockById(s, "5.6"), {{"VSENS", vsens}}), WithinRel(3.1831 / 0.002 * 2 * kPi / 100 * 22.3, 1e-6));
 
-  Model e = LinkAlone("diagrams/control/on_off_electrical.json");
+  Model e = LinkDiagramFile("diagrams/control/on_off_electrical.json");
   // 6b.2: (2900 - 3000)/0.02 = -5000 in/s^2.
   CHECK_THAT(e.EvaluateBlock(BlockById(e, "6b.2"), {{"VWM", 2900.0}, {"VWL", 3000.0}}), WithinRel(-5000.0, 1e-12));
   // 6b.3: falling faster than AREF = 0.8 g is held at -0.8 g.
@@ -68,14 +62,14 @@ TEST_CASE("sensor, controller and valve equations at hand-computed points", "[an
   CHECK(e.EvaluateBlock(BlockById(e, "6b.5"), {{"ACT", 1.0}, {"ADEC", -100.0}, {"VWM", 2990.0}, {"VREF", 3000.0}, {"XT", 1.0}}) == -1.0);
   CHECK(e.EvaluateBlock(BlockById(e, "6b.5"), {{"ACT", 1.0}, {"ADEC", -100.0}, {"VWM", 2990.0}, {"VREF", 3000.0}, {"XT", 0.5}}) == 0.0);
 
-  Model m = LinkAlone("diagrams/control/on_off_mechanical.json");
+  Model m = LinkDiagramFile("diagrams/control/on_off_mechanical.json");
   // 6b.12: overrunning, the flywheel slips at ATH = 2.5 g/22 in = 43.87 rad/s^2 while the
   // wheel slows at 60: DW grows at 16.13 rad/s^2. Engaged and following: relaxes.
   double ath = 2.5 * kG / 22;
   CHECK_THAT(m.EvaluateBlock(BlockById(m, "6b.12"), {{"OVR", 0.001}, {"WWD", -60.0}, {"DW", 0.0}}), WithinRel(60 - ath, 1e-12));
   CHECK_THAT(m.EvaluateBlock(BlockById(m, "6b.12"), {{"OVR", 0.0}, {"WWD", -5.0}, {"DW", 0.01}}), WithinRel(-0.01 / 0.002, 1e-12));
 
-  Model c = LinkAlone("diagrams/control/modulated.json");
+  Model c = LinkDiagramFile("diagrams/control/modulated.json");
   // 6a.2: 3000 - 2800 - 120 = 80 in/s; 6a.3: charge 2 V/in * 80 = 160 V/s; discharge -10 V/s.
   CHECK_THAT(c.EvaluateBlock(BlockById(c, "6a.2"), {{"VREF", 3000.0}, {"VWM", 2800.0}}), WithinRel(80.0, 1e-12));
   CHECK_THAT(c.EvaluateBlock(BlockById(c, "6a.3"), {{"E", 80.0}}), WithinRel(160.0 * volt, 1e-12));
@@ -85,7 +79,7 @@ TEST_CASE("sensor, controller and valve equations at hand-computed points", "[an
   CHECK(c.EvaluateBlock(BlockById(c, "6a.7"), {{"UAMP", 5.0 * volt}}) == 1.0);
   CHECK(c.EvaluateBlock(BlockById(c, "6a.7"), {{"UAMP", 20.0 * volt}}) == 2.0);
 
-  Model v = LinkAlone("diagrams/valves/valve_two_stage.json");
+  Model v = LinkDiagramFile("diagrams/valves/valve_two_stage.json");
   // 7.1: 1500 - 30 psi/mA * 20 mA = 900 psi; never below return.
   CHECK_THAT(v.EvaluateBlock(BlockById(v, "7.1"), {{"PMV", 1500.0}, {"IV", 0.020}}), WithinRel(900.0, 1e-12));
   CHECK_THAT(v.EvaluateBlock(BlockById(v, "7.1"), {{"PMV", 1500.0}, {"IV", 0.100}}), WithinRel(50.0, 1e-12));

@@ -42,11 +42,7 @@ std::vector<std::string> Join(std::vector<std::string> a, const std::vector<std:
 // Static equilibrium with the discs touching and no friction: PB*ABP - FBR0 - CBR*XP = CB1*(XP - SB1).
 double StaticXp(double pb) { return (pb * kABP - kFBR0 + kCB1 * kSB1) / (kCB1 + kCBR); }
 
-Model LinkBrake() {
-  LinkOptions options;
-  options.open_inputs = true;
-  return Link(SingleDiagramCase(SourcePath("diagrams/brake.json")), options);
-}
+Model LinkBrake() { return LinkDiagramFile("diagrams/brake.json"); }
 
 }  // namespace
 

@@ -31,12 +31,6 @@ double StrokeFor(double force) {
   return kStroke.back();
 }
 
-Model LinkAlone(const std::string& diagram) {
-  LinkOptions options;
-  options.open_inputs = true;
-  return Link(SingleDiagramCase(SourcePath(diagram)), options);
-}
-
 // The flywheel tire case (cases/flywheel_tire.json) with its diagram paths made absolute.
 std::string TireCase(const std::string& trim_wheel, const std::string& extra_run = "", double t_end = 3.0,
                      double interval = 0.001) {
@@ -63,7 +57,7 @@ std::size_t ArgMax(const std::vector<double>& v) {
 }  // namespace
 
 TEST_CASE("flywheel airplane equations at hand-computed points", "[flywheel][equations]") {
-  Model m = LinkAlone("diagrams/airplane_flywheel.json");
+  Model m = LinkDiagramFile("diagrams/airplane_flywheel.json");
   auto eval = [&](const std::string& id, std::vector<std::pair<std::string, double>> in) {
     return m.EvaluateBlock(BlockById(m, id), in);
   };
@@ -88,7 +82,7 @@ TEST_CASE("flywheel airplane equations at hand-computed points", "[flywheel][equ
 }
 
 TEST_CASE("wheel and runway equations at hand-computed points", "[flywheel][equations]") {
-  Model w = LinkAlone("diagrams/wheel_flywheel.json");
+  Model w = LinkDiagramFile("diagrams/wheel_flywheel.json");
   auto wheel = [&](const std::string& id, std::vector<std::pair<std::string, double>> in) {
     return w.EvaluateBlock(BlockById(w, id), in);
   };
@@ -101,7 +95,7 @@ TEST_CASE("wheel and runway equations at hand-computed points", "[flywheel][equa
   // 4a.12: (1000 - 40*22)/1000 = 0.12; at rest the denominator is held at 1 in/s.
   CHECK_THAT(wheel("4a.12", {{"VF", 1000.0}, {"WW", 40.0}, {"RAPP", 22.0}}), WithinRel(0.12, 1e-12));
   CHECK(std::isfinite(wheel("4a.12", {{"VF", 0.0}, {"WW", 0.0}, {"RAPP", 22.0}})));
-  Model r = LinkAlone("diagrams/runway_flywheel.json");
+  Model r = LinkDiagramFile("diagrams/runway_flywheel.json");
   auto runway = [&](const std::string& id, std::vector<std::pair<std::string, double>> in) {
     return r.EvaluateBlock(BlockById(r, id), in);
   };

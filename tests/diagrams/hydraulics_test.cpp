@@ -25,12 +25,6 @@ const double kDTBL = kK * kRho / (2 * kABL * kABL), kDRBL = kRL * kSBL / (kABL *
 // The orifice law with its laminar region, by hand.
 double Orifice(double coefficient, double dp) { return coefficient * dp / std::pow(dp * dp + kDpl * kDpl, 0.25); }
 
-Model LinkAlone(const std::string& diagram) {
-  LinkOptions options;
-  options.open_inputs = true;
-  return Link(SingleDiagramCase(SourcePath(diagram)), options);
-}
-
 // A case of supply (or metering valve) -> control valve stand-in -> line -> brake (or a
 // piston bench), the wheel held by the brake bench.
 std::string HydraulicsCase(const std::string& line, const std::string& load, const std::string& run,
@@ -59,7 +53,7 @@ double TimeToReach(const std::vector<double>& t, const std::vector<double>& v, d
 }  // namespace
 
 TEST_CASE("metering valve equations at hand-computed points", "[hydraulics][equations]") {
-  Model m = LinkAlone("diagrams/hydraulics/metering_valve.json");
+  Model m = LinkDiagramFile("diagrams/hydraulics/metering_valve.json");
   auto eval = [&](const std::string& id, std::vector<std::pair<std::string, double>> in, double t = 0.0) {
     return m.EvaluateBlock(BlockById(m, id), in, t);
   };
@@ -87,7 +81,7 @@ TEST_CASE("metering valve equations at hand-computed points", "[hydraulics][equa
 }
 
 TEST_CASE("control line option c equations at hand-computed points", "[hydraulics][equations]") {
-  Model m = LinkAlone("diagrams/hydraulics/line_option_c.json");
+  Model m = LinkDiagramFile("diagrams/hydraulics/line_option_c.json");
   auto eval = [&](const std::string& id, std::vector<std::pair<std::string, double>> in) {
     return m.EvaluateBlock(BlockById(m, id), in);
   };
@@ -114,13 +108,13 @@ TEST_CASE("control line option c equations at hand-computed points", "[hydraulic
 }
 
 TEST_CASE("control line options a and b equations at hand-computed points", "[hydraulics][equations]") {
-  Model a = LinkAlone("diagrams/hydraulics/line_option_a.json");
+  Model a = LinkDiagramFile("diagrams/hydraulics/line_option_a.json");
   // 2.19 with the line volume lumped: 4.00 + 0.0395*191 = 11.5445 in^3 (report: 11.54).
   CHECK_THAT(a.EvaluateBlock(BlockById(a, "2.19"), {{"XP", 0.0}}), WithinRel(11.5445, 1e-6));
   // 2.21a: (218000/11.5445)*(5 - 6.65*0.5).
   CHECK_THAT(a.EvaluateBlock(BlockById(a, "2.21a"), {{"QCV", 5.0}, {"VB", 11.5445}, {"XPD", 0.5}}),
              WithinRel(kB / 11.5445 * (5 - kABPS * 0.5), 1e-12));
-  Model b = LinkAlone("diagrams/hydraulics/line_option_b.json");
+  Model b = LinkDiagramFile("diagrams/hydraulics/line_option_b.json");
   // RT of nitrogen at 100 F: 662.4*559.67 = 370,725 in*lbf/lbm; internally *386.09 in^2/s^2.
   const double rt = 662.4 * 559.67 * 386.08858;
   // Choked flow through 0.01 in^2 from 1014.7 psia: CD*A*P*sqrt(GAM/RT*(2/(GAM+1))^((GAM+1)/(GAM-1))).
