@@ -63,10 +63,15 @@ void ExpressionProgram::Emit(const ExprNode& node) {
       const ExprNode& a = *node.args[0];
       const ExprNode& b = *node.args[1];
       const std::string& s = node.symbol;
-      if (s == "^" && IsConst(b) && EvaluateTree(b, nullptr) == 2.0) {
-        Emit(a);
-        Push({Op::kSquare, none, -1, 0.0}, 0);
-        return;
+      if (s == "^" && IsConst(b)) {
+        const double e = EvaluateTree(b, nullptr);
+        Op op = e == 2.0 ? Op::kSquare : e == 0.5 ? Op::kSqrt : e == 0.25 ? Op::kQuarter
+              : e == 3.0 ? Op::kCube : e == -1.0 ? Op::kInverse : Op::kPow;
+        if (op != Op::kPow) {
+          Emit(a);
+          Push({op, none, -1, 0.0}, 0);
+          return;
+        }
       }
       if ((s == "+" || s == "-" || s == "*" || s == "/") && IsConst(b)) {
         double v = EvaluateTree(b, nullptr);
@@ -134,6 +139,10 @@ double ExpressionProgram::Evaluate(const double* signals) const {
       case Op::kDiv: --top; stack[top] /= stack[top + 1]; break;
       case Op::kPow: --top; stack[top] = std::pow(stack[top], stack[top + 1]); break;
       case Op::kSquare: stack[top] *= stack[top]; break;
+      case Op::kSqrt: stack[top] = std::sqrt(stack[top]); break;
+      case Op::kQuarter: stack[top] = std::sqrt(std::sqrt(stack[top])); break;
+      case Op::kCube: stack[top] = stack[top] * stack[top] * stack[top]; break;
+      case Op::kInverse: stack[top] = 1.0 / stack[top]; break;
       case Op::kLt: --top; stack[top] = stack[top] < stack[top + 1] ? 1.0 : 0.0; break;
       case Op::kLe: --top; stack[top] = stack[top] <= stack[top + 1] ? 1.0 : 0.0; break;
       case Op::kGt: --top; stack[top] = stack[top] > stack[top + 1] ? 1.0 : 0.0; break;

@@ -18,6 +18,8 @@ class ExpressionProgram {
     kLt, kLe, kGt, kGe, kEq, kNe, kAnd, kOr, kSelect, kClamp, kUnary, kBinary,
     // fused forms for the commonest shapes: signal op constant
     kAddConst, kMulConst, kDivConst, kSubSignal, kMulSignal,
+    // powers by constant exponents that need no pow()
+    kSqrt, kQuarter, kCube, kInverse,
   };
   struct Instruction {
     Op op;

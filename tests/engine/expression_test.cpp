@@ -97,3 +97,16 @@ TEST_CASE("a non-finite value is explained by its innermost cause", "[expression
   std::string why = e.ExplainNonFinite(y.data(), [](int slot) { return slot == 0 ? std::string("a") : std::string("b"); });
   CHECK_THAT(why, Contains("'k * a / b' divides by zero") && Contains("'b' = 0"));
 }
+
+TEST_CASE("constant powers compile to exact forms without pow", "[expression]") {
+  // x^0.5 = sqrt(x), x^0.25 = sqrt(sqrt(x)), x^3 = x*x*x, x^-1 = 1/x: the same values as pow
+  // to the last bit or two.
+  for (const char* text : {"a^0.5", "a^0.25", "a^3", "a^-1", "a^2", "a^1.7"}) {
+    INFO(text);
+    Expression e(text);
+    e.Resolve([](const std::string&) -> std::optional<Expression::Binding> { return Expression::Binding{true, 0, 0, Dimension()}; });
+    std::vector<double> y{2.7};
+    double tree = EvaluateTree(e.root(), y.data());
+    CHECK_THAT(ExpressionProgram(e).Evaluate(y.data()), WithinRel(tree, 4e-16));
+  }
+}
