@@ -154,8 +154,9 @@ Metrics::Metrics(const Model& model, const std::vector<MetricSpec>& specs, const
     if (s.take == "dominant_frequency") {
       for (std::size_t k = 0; k < recorded.size(); ++k)
         if (recorded[k] == s.signal) item->column = static_cast<int>(k) + 1;
-      if (item->column < 0 || !(record_interval > 0.0))
-        d.Add(s.where, "metric " + s.id + ": a dominant frequency needs '" + s.signal + "' recorded at an interval");
+      if (item->column < 0)
+        d.Add(s.where, "metric " + s.id + ": a dominant frequency needs '" + s.signal + "' to be recorded");
+      (void)record_interval;  // any interval: the transform uses the recorded times
     }
     if (item->dimension != item->unit.dimension)
       d.Add(s.where, "metric " + s.id + " is " + item->dimension.ToString() + " but its unit " + item->unit.text + " is " +

@@ -223,6 +223,7 @@ RunResult Simulation::Run() {
     // that hold from it on (a step source shows its new value at its switching time).
     std::copy(y1.begin(), y1.end(), model_.mutable_y());
     if (model_.UpdateModes(t, x.data())) {
+      ++result.mode_changes;
       model_.Evaluate(t, x.data(), f.data());
       stepper->Restart();
       Check(t, x.data(), f.data());

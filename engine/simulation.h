@@ -28,6 +28,7 @@ struct RunResult {
   std::string stop_reason;
   StepperStats stats;
   long output_evaluations = 0;  // evaluations made for recording and locating the stop
+  long mode_changes = 0;        // accepted steps after which some block switched mode
   double wall_seconds = 0.0;
   int trim_iterations = 0;  // Newton iterations of the starting equilibrium (0: none asked)
   std::vector<double> final_state;

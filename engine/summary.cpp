@@ -12,6 +12,7 @@ Json RunSummaryJson(const Model& model, const Case& the_case, const RunResult& r
   s["rejected_steps"] = result.stats.rejected;
   s["derivative_evaluations"] = result.stats.evaluations;
   s["output_evaluations"] = result.output_evaluations;
+  s["mode_changes"] = result.mode_changes;
   s["wall_time_s"] = result.wall_seconds;
   s["trim_iterations"] = result.trim_iterations;
   s["real_time_factor"] = result.wall_seconds > 0 ? (result.t_final - the_case.run.t_start) / result.wall_seconds : 0.0;
@@ -38,7 +39,8 @@ std::string RunSummaryText(const Json& s) {
   out += "  steps " + std::to_string(s["steps"].get<long>()) + ", rejected " +
          std::to_string(s["rejected_steps"].get<long>()) + ", derivative evaluations " +
          std::to_string(s["derivative_evaluations"].get<long>()) + " (+" +
-         std::to_string(s["output_evaluations"].get<long>()) + " for output)\n";
+         std::to_string(s["output_evaluations"].get<long>()) + " for output), mode changes " +
+         std::to_string(s["mode_changes"].get<long>()) + "\n";
   if (s["trim_iterations"].get<int>() > 0)
     out += "  started in static equilibrium (trim: " + std::to_string(s["trim_iterations"].get<int>()) + " Newton iterations)\n";
   out += "  wall time " + FormatNumber(s["wall_time_s"].get<double>(), 4) + " s, real-time factor " +
