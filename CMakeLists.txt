@@ -25,6 +25,7 @@ add_library(skidflow_engine STATIC
   engine/json_file.cpp
   engine/expression_functions.cpp
   engine/expression_parser.cpp
+  engine/expression_tree.cpp
   engine/expression_dimension.cpp
   engine/expression_program.cpp
   engine/diagram.cpp
