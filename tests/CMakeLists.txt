@@ -16,6 +16,7 @@ add_executable(skidflow_tests
   engine/bad_input_test.cpp
   engine/case_test.cpp
   engine/repository_test.cpp
+  engine/trim_metrics_test.cpp
   diagrams/brake_test.cpp
   diagrams/hydraulics_test.cpp
   diagrams/flywheel_test.cpp
