@@ -98,11 +98,7 @@ Metrics::Metrics(const Model& model, const std::vector<MetricSpec>& specs, const
       continue;
     }
     Dimension signal_dimension = Dimension::Time();
-    auto signal_resolver = [&](const std::string& name) -> std::optional<Expression::Binding> {
-      int slot = model.FindSignal(name);
-      if (slot < 0) return std::nullopt;
-      return Expression::Binding{true, 0.0, slot, model.signals()[slot].unit.dimension};
-    };
+    auto signal_resolver = [&](const std::string& name) { return model.BindSignal(name); };
     try {
       if (s.take != "expr") {
         item->is_time = s.signal == "t";

@@ -12,6 +12,12 @@ int Model::FindSignal(const std::string& name) const {
   return -1;
 }
 
+std::optional<Expression::Binding> Model::BindSignal(const std::string& name) const {
+  int slot = FindSignal(name);
+  if (slot < 0) return std::nullopt;
+  return Expression::Binding{true, 0.0, slot, signals_[static_cast<std::size_t>(slot)].unit.dimension};
+}
+
 const Block* Model::FindBlock(const std::string& instance, const std::string& id) const {
   for (const auto& b : blocks_)
     if (b->info().instance == instance && b->info().id == id) return b.get();

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "blocks/block.h"
+#include "engine/expression.h"
 #include "engine/units.h"
 
 namespace skidflow {
@@ -43,6 +44,9 @@ class Model {
   // -1 if there is no such signal.
   int FindSignal(const std::string& name) const;
   const Block* FindBlock(const std::string& instance, const std::string& id) const;
+  // A global signal as an expression binding (for stop conditions, guesses, metrics); nothing
+  // if there is no such signal.
+  std::optional<Expression::Binding> BindSignal(const std::string& name) const;
 
   void InitialState(double* x) const;
   void ResetModes(double t);

@@ -49,11 +49,7 @@ Simulation::Simulation(Model& model, const RunSettings& run, const RecordSetting
   if (!run_.stop.empty()) {
     try {
       Expression expr(run_.stop);
-      std::vector<std::string> unknown = expr.Resolve([&](const std::string& name) -> std::optional<Expression::Binding> {
-        int slot = model_.FindSignal(name);
-        if (slot < 0) return std::nullopt;
-        return Expression::Binding{true, 0.0, slot, model_.signals()[slot].unit.dimension};
-      });
+      std::vector<std::string> unknown = expr.Resolve([&](const std::string& name) { return model_.BindSignal(name); });
       for (const std::string& n : unknown) d.Add(run_.stop_where, "the stop condition names '" + n + "', which is no signal of the case");
       if (unknown.empty()) {
         DimensionInfo dim = expr.InferDimension();
@@ -78,11 +74,7 @@ Simulation::Simulation(Model& model, const RunSettings& run, const RecordSetting
       std::vector<int> one = ResolveTrim(model_, {state}, {state}, at).vary;
       try {
         Expression expr(text);
-        std::vector<std::string> unknown = expr.Resolve([&](const std::string& name) -> std::optional<Expression::Binding> {
-          int slot = model_.FindSignal(name);
-          if (slot < 0) return std::nullopt;
-          return Expression::Binding{true, 0.0, slot, model_.signals()[slot].unit.dimension};
-        });
+        std::vector<std::string> unknown = expr.Resolve([&](const std::string& name) { return model_.BindSignal(name); });
         for (const std::string& n : unknown) guesses.Add(at, "the guess names '" + n + "', which is no signal of the case");
         if (!unknown.empty()) continue;
         DimensionInfo dim = expr.InferDimension();
