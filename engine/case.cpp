@@ -118,8 +118,8 @@ Case ParseCase(const Json& json, const std::string& path) {
     }
   }
   if (const Json* trim = top.Get("trim")) {
-    auto stage = [&](const Json& json, const Location& where) {
-      ObjectReader r(json, where, d);
+    auto stage = [&](const Json& stage_json, const Location& where) {
+      ObjectReader r(stage_json, where, d);
       r.AllowOnly({"vary", "zero", "guess"});
       RunSettings::TrimStage st;
       if (const Json* guess = r.Get("guess")) {

@@ -114,7 +114,6 @@ void Dopri5Stepper::Step(OdeSystem& system, double& t, std::vector<double>& x,
       t = t_new;
       x.swap(x5_);
       f.swap(k7_);
-      last_h_ = h;
       // A step cut short by the limit says nothing about the step the error allows.
       h_ = to_limit ? std::max(h_, h * factor) : h * factor;
       ++stats_.steps;

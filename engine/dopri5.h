@@ -12,7 +12,6 @@ class Dopri5Stepper : public Stepper {
   void Step(OdeSystem& system, double& t, std::vector<double>& x, std::vector<double>& f,
             double t_limit) override;
   void Restart() override { h_ = 0.0; }
-  double last_step() const { return last_h_; }
 
  private:
   double InitialStep(OdeSystem& system, double t, const std::vector<double>& x,
@@ -21,7 +20,6 @@ class Dopri5Stepper : public Stepper {
 
   StepperSettings settings_;
   double h_ = 0.0;  // proposed next step; 0 before the first
-  double last_h_ = 0.0;
   std::vector<double> k2_, k3_, k4_, k5_, k6_, k7_, stage_, x5_, error_;
 };
 

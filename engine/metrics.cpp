@@ -84,8 +84,7 @@ struct Metrics::Item {
 
 Metrics::~Metrics() = default;
 
-Metrics::Metrics(const Model& model, const std::vector<MetricSpec>& specs, const std::vector<std::string>& recorded,
-                 double record_interval) {
+Metrics::Metrics(const Model& model, const std::vector<MetricSpec>& specs, const std::vector<std::string>& recorded) {
   Diagnostics d;
   std::vector<Dimension> earlier;
   for (const MetricSpec& s : specs) {
@@ -152,7 +151,6 @@ Metrics::Metrics(const Model& model, const std::vector<MetricSpec>& specs, const
         if (recorded[k] == s.signal) item->column = static_cast<int>(k) + 1;
       if (item->column < 0)
         d.Add(s.where, "metric " + s.id + ": a dominant frequency needs '" + s.signal + "' to be recorded");
-      (void)record_interval;  // any interval: the transform uses the recorded times
     }
     if (item->dimension != item->unit.dimension)
       d.Add(s.where, "metric " + s.id + " is " + item->dimension.ToString() + " but its unit " + item->unit.text + " is " +

@@ -40,13 +40,12 @@ struct MetricValue {
 class Metrics {
  public:
   // Resolves signals, units and expressions against the model; throws InputError.
-  Metrics(const Model& model, const std::vector<MetricSpec>& specs, const std::vector<std::string>& recorded,
-          double record_interval);
+  Metrics(const Model& model, const std::vector<MetricSpec>& specs, const std::vector<std::string>& recorded);
   ~Metrics();
   // Called at the start and after every accepted step with the signals at t.
   void Update(double t, const double* y);
-  // Finishes the run: `recording_columns[i]` is the recorded series of recorded[i] (with "t"
-  // first), for dominant frequencies.
+  // Finishes the run: `rows` is the recording (time first, then the recorded signals in the
+  // order given to the constructor), for dominant frequencies.
   std::vector<MetricValue> Finish(const std::vector<std::vector<double>>& rows) const;
   bool empty() const { return items_.empty(); }
 

@@ -92,7 +92,7 @@ Simulation::Simulation(Model& model, const RunSettings& run, const RecordSetting
   if (!metrics.empty()) {
     std::vector<std::string> recorded;
     for (int slot : record_slots_) recorded.push_back(model_.signals()[slot].name);
-    metrics_ = std::make_unique<Metrics>(model_, metrics, recorded, record_.interval);
+    metrics_ = std::make_unique<Metrics>(model_, metrics, recorded);
   }
 }
 
