@@ -19,6 +19,11 @@ find_package(SUNDIALS 6 REQUIRED)          # libsundials-dev: CVODE for stiff mo
 set(SKIDFLOW_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
   -Wno-restrict)  # GCC 12 reports std::string concatenation falsely (GCC bug 105329)
 
+# The blocks' numerical kernels, embedded as text in every natively compiled model.
+file(READ blocks/kernels.h SKIDFLOW_KERNELS)
+configure_file(engine/native_kernels_text.cpp.in generated/native_kernels_text.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS blocks/kernels.h)
+
 add_library(skidflow_engine STATIC
   engine/error.cpp
   engine/units.cpp
@@ -45,6 +50,9 @@ add_library(skidflow_engine STATIC
   engine/output_files.cpp
   engine/summary.cpp
   engine/dot_export.cpp
+  engine/native_code.cpp
+  engine/native_model.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/native_kernels_text.cpp
   blocks/block.cpp
   blocks/registry.cpp
   blocks/table_data.cpp
@@ -67,6 +75,10 @@ target_include_directories(skidflow_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(skidflow_engine PUBLIC nlohmann_json::nlohmann_json Boost::boost Eigen3::Eigen
   SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared)
 target_compile_options(skidflow_engine PRIVATE ${SKIDFLOW_WARNINGS})
+# The compiler that builds skidflow also compiles models for native evaluation.
+set_source_files_properties(engine/native_model.cpp PROPERTIES
+  COMPILE_DEFINITIONS "SKIDFLOW_CXX_COMPILER=\"${CMAKE_CXX_COMPILER}\"")
+target_link_libraries(skidflow_engine PUBLIC ${CMAKE_DL_LIBS})
 
 add_executable(diagram_run tools/diagram_run.cpp)
 target_link_libraries(diagram_run PRIVATE skidflow_engine CLI11::CLI11)

@@ -20,6 +20,8 @@
 
 namespace skidflow {
 
+class CodeWriter;  // engine/native_code.h
+
 struct EvalContext {
   double t;
   const double* x;  // all states
@@ -65,6 +67,10 @@ class Block {
   virtual void CalcOutput(const EvalContext& c) const = 0;
   // Writes xdot for the block's states. Called after every CalcOutput of the evaluation.
   virtual void CalcDerivative(const EvalContext& /*c*/) const {}
+  // The same two as C++ statements for native evaluation (engine/native_code.h): each must
+  // compute exactly what CalcOutput and CalcDerivative compute, operation for operation.
+  virtual void EmitOutput(CodeWriter& w) const = 0;
+  virtual void EmitDerivative(CodeWriter& /*w*/) const {}
   // Writes the block's initial states (x points at the block's first state).
   virtual void InitialState(double* /*x*/) const {}
   // Overrides the initial value of the (single) state; false if the block has no state.

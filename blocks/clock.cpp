@@ -1,11 +1,14 @@
 #include "blocks/clock.h"
 
+#include "engine/native_code.h"
+
 namespace skidflow {
 
 namespace {
 class ClockBlock : public Block {
  public:
   void CalcOutput(const EvalContext& c) const override { c.y[output_slot_] = c.t; }
+  void EmitOutput(CodeWriter& w) const override { w.Statement(w.Y(output_slot_) + " = t;"); }
 };
 }  // namespace
 

@@ -1,5 +1,7 @@
 #include "blocks/constant.h"
 
+#include "engine/native_code.h"
+
 namespace skidflow {
 
 namespace {
@@ -7,6 +9,9 @@ class ConstantBlock : public Block {
  public:
   explicit ConstantBlock(double value) : value_(value) {}
   void CalcOutput(const EvalContext& c) const override { c.y[output_slot_] = value_; }
+  void EmitOutput(CodeWriter& w) const override {
+    w.Statement(w.Y(output_slot_) + " = " + w.Constant(value_) + ";");
+  }
 
  private:
   double value_;

@@ -1,5 +1,8 @@
 #include "blocks/dead_zone.h"
 
+#include "blocks/kernels.h"
+#include "engine/native_code.h"
+
 namespace skidflow {
 
 namespace {
@@ -7,8 +10,11 @@ class DeadZoneBlock : public Block {
  public:
   DeadZoneBlock(double lower, double upper) : lower_(lower), upper_(upper) {}
   void CalcOutput(const EvalContext& c) const override {
-    double u = c.y[inputs_[0].slot];
-    c.y[output_slot_] = u > upper_ ? u - upper_ : (u < lower_ ? u - lower_ : 0.0);
+    c.y[output_slot_] = kernels::DeadZone(c.y[inputs_[0].slot], lower_, upper_);
+  }
+  void EmitOutput(CodeWriter& w) const override {
+    w.Statement(w.Y(output_slot_) + " = kernels::DeadZone(" + w.Y(inputs_[0].slot) + ", " +
+                w.Constant(lower_) + ", " + w.Constant(upper_) + ");");
   }
 
  private:

@@ -1,5 +1,7 @@
 #include "blocks/function.h"
 
+#include "engine/native_code.h"
+
 #include "engine/expression_program.h"
 
 namespace skidflow {
@@ -14,6 +16,9 @@ class FunctionBlock : public Block {
 
   void CalcOutput(const EvalContext& c) const override {
     c.y[output_slot_] = program_.Evaluate(c.y);
+  }
+  void EmitOutput(CodeWriter& w) const override {
+    w.Statement(w.Y(output_slot_) + " = " + w.Expression(expression_->root()) + ";");
   }
 
   std::string ExplainNonFinite(const EvalContext& c) const override {

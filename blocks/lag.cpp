@@ -1,5 +1,7 @@
 #include "blocks/lag.h"
 
+#include "engine/native_code.h"
+
 namespace skidflow {
 
 namespace {
@@ -11,6 +13,13 @@ class LagBlock : public Block {
   void CalcOutput(const EvalContext& c) const override { c.y[output_slot_] = c.x[state_index_]; }
   void CalcDerivative(const EvalContext& c) const override {
     c.xdot[state_index_] = (c.y[inputs_[0].slot] - c.x[state_index_]) / tau_;
+  }
+  void EmitOutput(CodeWriter& w) const override {
+    w.Statement(w.Y(output_slot_) + " = " + w.X(state_index_) + ";");
+  }
+  void EmitDerivative(CodeWriter& w) const override {
+    w.Statement(w.Xdot(state_index_) + " = (" + w.Y(inputs_[0].slot) + " - " + w.X(state_index_) +
+                ") / " + w.Constant(tau_) + ";");
   }
   void InitialState(double* x) const override { x[0] = initial_; }
   bool SetInitialValue(double value) override {

@@ -1,5 +1,8 @@
 #include "blocks/limited_integrator.h"
 
+#include "blocks/kernels.h"
+#include "engine/native_code.h"
+
 namespace skidflow {
 
 namespace {
@@ -11,13 +14,18 @@ class LimitedIntegratorBlock : public Block {
   bool draws_as_integrator() const override { return true; }
 
   void CalcOutput(const EvalContext& c) const override {
-    double x = c.x[state_index_];
-    c.y[output_slot_] = x < lower_ ? lower_ : (x > upper_ ? upper_ : x);
+    c.y[output_slot_] = kernels::Clamp(c.x[state_index_], lower_, upper_);
   }
   void CalcDerivative(const EvalContext& c) const override {
-    double u = c.y[inputs_[0].slot];
-    bool gated = (mode_ == Mode::kUpper && u > 0.0) || (mode_ == Mode::kLower && u < 0.0);
-    c.xdot[state_index_] = gated ? 0.0 : u;
+    c.xdot[state_index_] = kernels::GatedRate(c.y[inputs_[0].slot], gate_);
+  }
+  void EmitOutput(CodeWriter& w) const override {
+    w.Statement(w.Y(output_slot_) + " = kernels::Clamp(" + w.X(state_index_) + ", " +
+                w.Constant(lower_) + ", " + w.Constant(upper_) + ");");
+  }
+  void EmitDerivative(CodeWriter& w) const override {
+    w.Statement(w.Xdot(state_index_) + " = kernels::GatedRate(" + w.Y(inputs_[0].slot) + ", " +
+                w.Mode(&gate_) + ");");
   }
   void InitialState(double* x) const override { x[0] = initial_; }
   bool SetInitialValue(double value) override {
@@ -25,7 +33,7 @@ class LimitedIntegratorBlock : public Block {
     return true;
   }
   void ResetMode(double /*t*/) override {
-    mode_ = initial_ >= upper_ ? Mode::kUpper : (initial_ <= lower_ ? Mode::kLower : Mode::kFree);
+    SetMode(initial_ >= upper_ ? Mode::kUpper : (initial_ <= lower_ ? Mode::kLower : Mode::kFree));
   }
 
   // Takes a limit when the state has reached it and the input pushes outward; releases it
@@ -37,12 +45,12 @@ class LimitedIntegratorBlock : public Block {
     Mode before = mode_;
     if (state >= upper_) {
       state = upper_;
-      mode_ = u > 0.0 ? Mode::kUpper : Mode::kFree;
+      SetMode(u > 0.0 ? Mode::kUpper : Mode::kFree);
     } else if (state <= lower_) {
       state = lower_;
-      mode_ = u < 0.0 ? Mode::kLower : Mode::kFree;
+      SetMode(u < 0.0 ? Mode::kLower : Mode::kFree);
     } else {
-      mode_ = Mode::kFree;
+      SetMode(Mode::kFree);
     }
     // A projection back onto the limit it reached only removes a step's overshoot; the
     // derivative changes only with the mode, so only a mode change restarts the solver.
@@ -52,7 +60,12 @@ class LimitedIntegratorBlock : public Block {
  private:
   enum class Mode { kFree, kLower, kUpper };
   double initial_, lower_, upper_;
+  void SetMode(Mode mode) {
+    mode_ = mode;
+    gate_ = mode == Mode::kUpper ? 1.0 : (mode == Mode::kLower ? -1.0 : 0.0);
+  }
   Mode mode_ = Mode::kFree;
+  double gate_ = 0.0;  // the mode as kernels::GatedRate takes it, which native code reads
 };
 }  // namespace
 

@@ -1,5 +1,8 @@
 #include "blocks/limiter.h"
 
+#include "blocks/kernels.h"
+#include "engine/native_code.h"
+
 namespace skidflow {
 
 namespace {
@@ -7,8 +10,11 @@ class LimiterBlock : public Block {
  public:
   LimiterBlock(double lower, double upper) : lower_(lower), upper_(upper) {}
   void CalcOutput(const EvalContext& c) const override {
-    double u = c.y[inputs_[0].slot];
-    c.y[output_slot_] = u < lower_ ? lower_ : (u > upper_ ? upper_ : u);
+    c.y[output_slot_] = kernels::Clamp(c.y[inputs_[0].slot], lower_, upper_);
+  }
+  void EmitOutput(CodeWriter& w) const override {
+    w.Statement(w.Y(output_slot_) + " = kernels::Clamp(" + w.Y(inputs_[0].slot) + ", " +
+                w.Constant(lower_) + ", " + w.Constant(upper_) + ");");
   }
 
  private:

@@ -1,5 +1,8 @@
 #include "blocks/lookup_1d.h"
 
+#include "blocks/kernels.h"
+#include "engine/native_code.h"
+
 #include "blocks/table_data.h"
 
 namespace skidflow {
@@ -11,23 +14,16 @@ class Lookup1dBlock : public Block {
       : x_(std::move(x)), y_(std::move(y)), ends_(ends), derivative_(derivative) {}
 
   void CalcOutput(const EvalContext& c) const override {
+    const int n = static_cast<int>(x_.size());
+    const bool clamp = ends_ == TableEnds::kClamp;
     double u = c.y[inputs_[0].slot];
-    if (derivative_) {
-      if (ends_ == TableEnds::kClamp && (u < x_.front() || u > x_.back())) {
-        c.y[output_slot_] = 0.0;
-        return;
-      }
-      std::size_t i = FindInterval(x_, u);
-      c.y[output_slot_] = (y_[i + 1] - y_[i]) / (x_[i + 1] - x_[i]);
-      return;
-    }
-    if (ends_ == TableEnds::kClamp) {
-      if (u <= x_.front()) { c.y[output_slot_] = y_.front(); return; }
-      if (u >= x_.back()) { c.y[output_slot_] = y_.back(); return; }
-    }
-    std::size_t i = FindInterval(x_, u);
-    double s = (u - x_[i]) / (x_[i + 1] - x_[i]);
-    c.y[output_slot_] = y_[i] + s * (y_[i + 1] - y_[i]);
+    c.y[output_slot_] = derivative_ ? kernels::Slope1(x_.data(), y_.data(), n, clamp, u)
+                                    : kernels::Lookup1(x_.data(), y_.data(), n, clamp, u);
+  }
+  void EmitOutput(CodeWriter& w) const override {
+    w.Statement(w.Y(output_slot_) + " = kernels::" + (derivative_ ? "Slope1(" : "Lookup1(") +
+                w.Array(x_) + ", " + w.Array(y_) + ", " + std::to_string(x_.size()) + ", " +
+                (ends_ == TableEnds::kClamp ? "true" : "false") + ", " + w.Y(inputs_[0].slot) + ");");
   }
 
  private:

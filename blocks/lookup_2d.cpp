@@ -1,5 +1,8 @@
 #include "blocks/lookup_2d.h"
 
+#include "blocks/kernels.h"
+#include "engine/native_code.h"
+
 #include "blocks/table_data.h"
 
 namespace skidflow {
@@ -11,22 +14,19 @@ class Lookup2dBlock : public Block {
       : x_(std::move(x)), y_(std::move(y)), z_(std::move(z)), ends_(ends) {}
 
   void CalcOutput(const EvalContext& c) const override {
-    double u = Limit(c.y[inputs_[0].slot], x_);
-    double v = Limit(c.y[inputs_[1].slot], y_);
-    std::size_t i = FindInterval(x_, u), j = FindInterval(y_, v);
-    double s = (u - x_[i]) / (x_[i + 1] - x_[i]);
-    double r = (v - y_[j]) / (y_[j + 1] - y_[j]);
-    std::size_t n = y_.size();
-    double z00 = z_[i * n + j], z01 = z_[i * n + j + 1];
-    double z10 = z_[(i + 1) * n + j], z11 = z_[(i + 1) * n + j + 1];
-    c.y[output_slot_] = (1 - s) * ((1 - r) * z00 + r * z01) + s * ((1 - r) * z10 + r * z11);
+    c.y[output_slot_] = kernels::Lookup2(x_.data(), static_cast<int>(x_.size()), y_.data(),
+                                         static_cast<int>(y_.size()), z_.data(),
+                                         ends_ == TableEnds::kClamp, c.y[inputs_[0].slot],
+                                         c.y[inputs_[1].slot]);
+  }
+  void EmitOutput(CodeWriter& w) const override {
+    w.Statement(w.Y(output_slot_) + " = kernels::Lookup2(" + w.Array(x_) + ", " +
+                std::to_string(x_.size()) + ", " + w.Array(y_) + ", " + std::to_string(y_.size()) +
+                ", " + w.Array(z_) + ", " + (ends_ == TableEnds::kClamp ? "true" : "false") + ", " +
+                w.Y(inputs_[0].slot) + ", " + w.Y(inputs_[1].slot) + ");");
   }
 
  private:
-  double Limit(double u, const std::vector<double>& axis) const {
-    if (ends_ == TableEnds::kExtrapolate) return u;
-    return u < axis.front() ? axis.front() : (u > axis.back() ? axis.back() : u);
-  }
   std::vector<double> x_, y_, z_;  // z_ row-major: z_[i * y.size() + j] at (x[i], y[j])
   TableEnds ends_;
 };

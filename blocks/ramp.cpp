@@ -1,5 +1,8 @@
 #include "blocks/ramp.h"
 
+#include "blocks/kernels.h"
+#include "engine/native_code.h"
+
 namespace skidflow {
 
 namespace {
@@ -8,9 +11,11 @@ class RampBlock : public Block {
   RampBlock(double start, double duration, double from, double to)
       : start_(start), duration_(duration), from_(from), to_(to) {}
   void CalcOutput(const EvalContext& c) const override {
-    double s = (c.t - start_) / duration_;
-    s = s < 0.0 ? 0.0 : (s > 1.0 ? 1.0 : s);
-    c.y[output_slot_] = from_ + (to_ - from_) * s;
+    c.y[output_slot_] = kernels::Ramp(c.t, start_, duration_, from_, to_);
+  }
+  void EmitOutput(CodeWriter& w) const override {
+    w.Statement(w.Y(output_slot_) + " = kernels::Ramp(t, " + w.Constant(start_) + ", " +
+                w.Constant(duration_) + ", " + w.Constant(from_) + ", " + w.Constant(to_) + ");");
   }
   // The ramp is continuous; its corners are breakpoints so that no step straddles them.
   double NextBreakpoint(double t) const override {

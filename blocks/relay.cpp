@@ -1,5 +1,7 @@
 #include "blocks/relay.h"
 
+#include "engine/native_code.h"
+
 namespace skidflow {
 
 namespace {
@@ -12,24 +14,31 @@ class RelayBlock : public Block {
     on_value_ = on_value;
     off_value_ = off_value;
     initially_on_ = initially_on;
+    SetOn(false);
   }
 
-  void CalcOutput(const EvalContext& c) const override {
-    c.y[output_slot_] = on_ ? on_value_ : off_value_;
+  void CalcOutput(const EvalContext& c) const override { c.y[output_slot_] = output_; }
+  void EmitOutput(CodeWriter& w) const override {
+    w.Statement(w.Y(output_slot_) + " = " + w.Mode(&output_) + ";");
   }
-  void ResetMode(double /*t*/) override { on_ = initially_on_; }
+  void ResetMode(double /*t*/) override { SetOn(initially_on_); }
   bool UpdateMode(double /*t*/, double* /*x*/, const double* y) override {
     double u = y[inputs_[0].slot];
     bool before = on_;
-    if (!on_ && u >= on_above_) on_ = true;
-    else if (on_ && u <= off_below_) on_ = false;
+    if (!on_ && u >= on_above_) SetOn(true);
+    else if (on_ && u <= off_below_) SetOn(false);
     return on_ != before;
   }
 
  private:
   double on_above_ = 0, off_below_ = 0, on_value_ = 0, off_value_ = 0;
   bool initially_on_ = false;
+  void SetOn(bool on) {
+    on_ = on;
+    output_ = on ? on_value_ : off_value_;
+  }
   bool on_ = false;
+  double output_ = 0.0;  // the value of the present mode, which native code reads
 };
 }  // namespace
 

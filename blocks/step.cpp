@@ -1,18 +1,22 @@
 #include "blocks/step.h"
 
+#include "engine/native_code.h"
+
 namespace skidflow {
 
 namespace {
 class StepBlock : public Block {
  public:
-  StepBlock(double time, double before, double after) : time_(time), before_(before), after_(after) {}
-  void CalcOutput(const EvalContext& c) const override {
-    c.y[output_slot_] = stepped_ ? after_ : before_;
+  StepBlock(double time, double before, double after)
+      : time_(time), before_(before), after_(after), output_(before) {}
+  void CalcOutput(const EvalContext& c) const override { c.y[output_slot_] = output_; }
+  void EmitOutput(CodeWriter& w) const override {
+    w.Statement(w.Y(output_slot_) + " = " + w.Mode(&output_) + ";");
   }
-  void ResetMode(double t) override { stepped_ = t >= time_; }
+  void ResetMode(double t) override { SetStepped(t >= time_); }
   bool UpdateMode(double t, double* /*x*/, const double* /*y*/) override {
     bool before = stepped_;
-    stepped_ = t >= time_;
+    SetStepped(t >= time_);
     return stepped_ != before;
   }
   double NextBreakpoint(double t) const override {
@@ -21,7 +25,12 @@ class StepBlock : public Block {
 
  private:
   double time_, before_, after_;
+  void SetStepped(bool stepped) {
+    stepped_ = stepped;
+    output_ = stepped ? after_ : before_;
+  }
   bool stepped_ = false;
+  double output_;  // the value of the present mode, which native code reads
 };
 }  // namespace
 

@@ -1,5 +1,7 @@
 #include "blocks/switch.h"
 
+#include "engine/native_code.h"
+
 namespace skidflow {
 
 namespace {
@@ -11,6 +13,10 @@ class SwitchBlock : public Block {
   void CalcOutput(const EvalContext& c) const override {
     bool above = c.y[inputs_[0].slot] >= threshold_;
     c.y[output_slot_] = c.y[inputs_[above ? 1 : 2].slot];
+  }
+  void EmitOutput(CodeWriter& w) const override {
+    w.Statement(w.Y(output_slot_) + " = " + w.Y(inputs_[0].slot) + " >= " + w.Constant(threshold_) +
+                " ? " + w.Y(inputs_[1].slot) + " : " + w.Y(inputs_[2].slot) + ";");
   }
 
  private:

@@ -1,6 +1,5 @@
 #include "blocks/table_data.h"
 
-#include <algorithm>
 #include <cmath>
 
 namespace skidflow {
@@ -48,11 +47,6 @@ bool ReadTableEnds(BlockBuilder& builder, TableEnds* ends) {
     return false;
   }
   return true;
-}
-
-std::size_t FindInterval(const std::vector<double>& x, double u) {
-  auto it = std::upper_bound(x.begin() + 1, x.end() - 1, u);
-  return static_cast<std::size_t>(it - x.begin()) - 1;
 }
 
 }  // namespace skidflow

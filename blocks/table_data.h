@@ -23,8 +23,4 @@ bool ReadTableAxis(BlockBuilder& builder, const std::string& key, bool increasin
 enum class TableEnds { kClamp, kExtrapolate };
 bool ReadTableEnds(BlockBuilder& builder, TableEnds* ends);
 
-// Index i of the interval [x[i], x[i+1]] to interpolate in, for a sorted axis of >= 2 points;
-// the first or last interval outside the axis.
-std::size_t FindInterval(const std::vector<double>& x, double u);
-
 }  // namespace skidflow

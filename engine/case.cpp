@@ -87,7 +87,7 @@ Case ParseCase(const Json& json, const std::string& path) {
   if (const Json* p = top.Get("initial")) ReadOverrides(*p, top.At("initial"), d, c.initial);
   if (const Json* run = top.Require("run")) {
     ObjectReader r(*run, top.At("run"), d);
-    r.AllowOnly({"solver", "t_start", "t_end", "dt", "rtol", "atol", "max_step", "stop"});
+    r.AllowOnly({"solver", "t_start", "t_end", "dt", "rtol", "atol", "max_step", "stop", "evaluation"});
     c.run.solver = r.OptionalString("solver", "dopri5");
     if (c.run.solver != "rk4" && c.run.solver != "dopri5" && c.run.solver != "cvode")
       r.Problem("solver", "expected \"rk4\", \"dopri5\" or \"cvode\", got \"" + c.run.solver + "\"");
@@ -100,6 +100,10 @@ Case ParseCase(const Json& json, const std::string& path) {
     c.run.max_step = PositiveNumber(r, "max_step", 0.0, true);
     if (c.run.solver == "rk4" && c.run.dt == 0.0 && r.ok())
       r.Problem("dt", "the rk4 solver needs a step \"dt\"");
+    c.run.evaluation = r.OptionalString("evaluation", "interpreted");
+    c.run.evaluation_where = r.At("evaluation");
+    if (c.run.evaluation != "interpreted" && c.run.evaluation != "native")
+      r.Problem("evaluation", "expected \"interpreted\" or \"native\", got \"" + c.run.evaluation + "\"");
     c.run.stop = r.OptionalString("stop");
     c.run.stop_where = r.At("stop");
   }

@@ -6,7 +6,7 @@
 //     "parameters": {"brake.CB1": {"value": 6.2e5, "unit": "lbf/in"}},
 //     "initial": {"brake.XP": 0.0},
 //     "run": {"solver": "dopri5", "rtol": 1e-6, "atol": 1e-9, "max_step": 0.01,
-//             "dt": 1e-4, "t_end": 10, "stop": "VF <= 1[ft/s]"},
+//             "dt": 1e-4, "t_end": 10, "stop": "VF <= 1[ft/s]", "evaluation": "native"},
 //     "record": {"signals": ["VF", "brake.XP"], "interval": 0.01},
 //     "trim": [{"vary": ["Z", "ZWM"], "zero": ["ZD", "ZWMD"]}] }   (stages, solved in order)
 //
@@ -48,6 +48,10 @@ struct RunSettings {
   double max_step = 0.0;  // dopri5, cvode: 0 means no limit
   std::string stop;       // expression over global signals, true to stop; "" for none
   Location stop_where;
+  // "interpreted": block by block; "native": compiled to machine code first
+  // (engine/native_model.h), the same numbers faster.
+  std::string evaluation = "interpreted";
+  Location evaluation_where;
   // Static equilibrium at the start, in stages solved one after the other: each varies the
   // initial values of its `vary` states until the derivatives of its `zero` states vanish
   // (engine/trim.h). Stages let a weakly coupled part (the wheel) be solved after the part

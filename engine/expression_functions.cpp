@@ -3,6 +3,8 @@
 #include <cmath>
 #include <iterator>
 
+#include "blocks/kernels.h"
+
 namespace skidflow {
 
 namespace {
@@ -40,7 +42,7 @@ std::string FunctionNames() {
 double ApplyUnary(FunctionId id, double x) {
   switch (id) {
     case FunctionId::kAbs: return std::abs(x);
-    case FunctionId::kSign: return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0);
+    case FunctionId::kSign: return kernels::Sign(x);
     case FunctionId::kSqrt: return std::sqrt(x);
     case FunctionId::kExp: return std::exp(x);
     case FunctionId::kLog: return std::log(x);
@@ -62,8 +64,8 @@ double ApplyUnary(FunctionId id, double x) {
 
 double ApplyBinary(FunctionId id, double a, double b) {
   switch (id) {
-    case FunctionId::kMin: return a < b ? a : b;
-    case FunctionId::kMax: return a > b ? a : b;
+    case FunctionId::kMin: return kernels::Min(a, b);
+    case FunctionId::kMax: return kernels::Max(a, b);
     case FunctionId::kAtan2: return std::atan2(a, b);
     case FunctionId::kHypot: return std::hypot(a, b);
     case FunctionId::kPow: return std::pow(a, b);

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "blocks/kernels.h"
+
 namespace skidflow {
 
 ExpressionProgram::ExpressionProgram(const Expression& expression) {
@@ -140,8 +142,8 @@ double ExpressionProgram::Evaluate(const double* signals) const {
       case Op::kPow: --top; stack[top] = std::pow(stack[top], stack[top + 1]); break;
       case Op::kSquare: stack[top] *= stack[top]; break;
       case Op::kSqrt: stack[top] = std::sqrt(stack[top]); break;
-      case Op::kQuarter: stack[top] = std::sqrt(std::sqrt(stack[top])); break;
-      case Op::kCube: stack[top] = stack[top] * stack[top] * stack[top]; break;
+      case Op::kQuarter: stack[top] = kernels::Quarter(stack[top]); break;
+      case Op::kCube: stack[top] = kernels::Cube(stack[top]); break;
       case Op::kInverse: stack[top] = 1.0 / stack[top]; break;
       case Op::kLt: --top; stack[top] = stack[top] < stack[top + 1] ? 1.0 : 0.0; break;
       case Op::kLe: --top; stack[top] = stack[top] <= stack[top + 1] ? 1.0 : 0.0; break;
@@ -161,12 +163,10 @@ double ExpressionProgram::Evaluate(const double* signals) const {
         top -= 2;
         stack[top] = stack[top] != 0.0 ? stack[top + 1] : stack[top + 2];
         break;
-      case Op::kClamp: {
+      case Op::kClamp:
         top -= 2;
-        double x = stack[top], lo = stack[top + 1], hi = stack[top + 2];
-        stack[top] = x < lo ? lo : (x > hi ? hi : x);
+        stack[top] = kernels::Clamp(stack[top], stack[top + 1], stack[top + 2]);
         break;
-      }
       case Op::kUnary: stack[top] = ApplyUnary(in.function, stack[top]); break;
       case Op::kBinary: --top; stack[top] = ApplyBinary(in.function, stack[top], stack[top + 1]); break;
       case Op::kAddConst: stack[top] += in.value; break;

@@ -4,6 +4,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "engine/native_model.h"
+
 namespace skidflow {
 
 int Model::FindSignal(const std::string& name) const {
@@ -33,11 +35,17 @@ void Model::ResetModes(double t) {
 }
 
 void Model::Evaluate(double t, const double* x, double* xdot) {
+  ++evaluations_;
+  if (native_) {
+    native_->Evaluate(t, x, xdot, y_.data());
+    return;
+  }
   EvalContext c{t, x, xdot, y_.data()};
   for (const auto& b : blocks_) b->CalcOutput(c);
   for (const Block* b : stateful_) b->CalcDerivative(c);
-  ++evaluations_;
 }
+
+bool Model::native_compiled_now() const { return native_ && native_->compiled_now(); }
 
 bool Model::UpdateModes(double t, double* x) {
   bool changed = false;

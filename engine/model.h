@@ -12,6 +12,8 @@
 
 namespace skidflow {
 
+class NativeModel;  // engine/native_model.h
+
 struct SignalInfo {
   std::string name;  // global name
   Unit unit;         // the producer's declared unit (values are held in internal units)
@@ -52,6 +54,12 @@ class Model {
   void ResetModes(double t);
   // Evaluates every block at (t, x): signals into y(), derivatives into xdot.
   void Evaluate(double t, const double* x, double* xdot);
+  // From now on Evaluate runs this compiled code (UseNativeEvaluation, engine/native_model.h)
+  // instead of the blocks one by one; nullptr returns to the blocks. Diagnostics and
+  // per-block evaluation always use the blocks.
+  void UseNative(std::shared_ptr<const NativeModel> native) { native_ = std::move(native); }
+  bool evaluates_natively() const { return native_ != nullptr; }
+  bool native_compiled_now() const;  // false if its library came from the cache
   const double* y() const { return y_.data(); }
   double* mutable_y() { return y_.data(); }
   // Between steps, with y() evaluated at (t, x): lets every block with modes switch.
@@ -83,6 +91,7 @@ class Model {
   std::vector<Block*> moded_;  // every block, in order; UpdateModes is cheap where unused
   std::vector<InstanceInfo> instances_;
   std::vector<double> y_;
+  std::shared_ptr<const NativeModel> native_;
   int num_states_ = 0;
   long evaluations_ = 0;
 };

@@ -1,5 +1,7 @@
 #include "engine/simulation.h"
 
+#include "engine/native_model.h"
+
 #include <chrono>
 #include <cmath>
 
@@ -125,8 +127,21 @@ void Simulation::Interpolate(double t, double t0, double t1, double* out) const 
 }
 
 RunResult Simulation::Run() {
-  auto wall_start = std::chrono::steady_clock::now();
   RunResult result;
+  result.evaluation = "interpreted";
+  if (run_.evaluation == "native") {
+    auto build_start = std::chrono::steady_clock::now();
+    try {
+      UseNativeEvaluation(model_);
+    } catch (const std::runtime_error& e) {
+      throw InputError({Problem{run_.evaluation_where, e.what()}});
+    }
+    result.native_build_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - build_start).count();
+  }
+  if (model_.evaluates_natively())
+    result.evaluation = model_.native_compiled_now() ? "native (compiled now)" : "native (cached)";
+  auto wall_start = std::chrono::steady_clock::now();
   Recording& rec = result.recording;
   rec.names.push_back("t");
   rec.units.push_back(ParseUnit("s"));

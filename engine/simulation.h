@@ -29,7 +29,9 @@ struct RunResult {
   StepperStats stats;
   long output_evaluations = 0;  // evaluations made for recording and locating the stop
   long mode_changes = 0;        // accepted steps after which some block switched mode
-  double wall_seconds = 0.0;
+  double wall_seconds = 0.0;  // the run itself, after any native code was built
+  std::string evaluation;     // "interpreted", "native (compiled now)" or "native (cached)"
+  double native_build_seconds = 0.0;
   int trim_iterations = 0;  // Newton iterations of the starting equilibrium (0: none asked)
   std::vector<double> final_state;
   std::vector<double> final_signals;  // internal units, every slot

@@ -14,6 +14,8 @@ Json RunSummaryJson(const Model& model, const Case& the_case, const RunResult& r
   s["output_evaluations"] = result.output_evaluations;
   s["mode_changes"] = result.mode_changes;
   s["wall_time_s"] = result.wall_seconds;
+  s["evaluation"] = result.evaluation;
+  s["native_build_s"] = result.native_build_seconds;
   s["trim_iterations"] = result.trim_iterations;
   s["real_time_factor"] = result.wall_seconds > 0 ? (result.t_final - the_case.run.t_start) / result.wall_seconds : 0.0;
   Json finals = Json::object();
@@ -44,7 +46,11 @@ std::string RunSummaryText(const Json& s) {
   if (s["trim_iterations"].get<int>() > 0)
     out += "  started in static equilibrium (trim: " + std::to_string(s["trim_iterations"].get<int>()) + " Newton iterations)\n";
   out += "  wall time " + FormatNumber(s["wall_time_s"].get<double>(), 4) + " s, real-time factor " +
-         FormatNumber(s["real_time_factor"].get<double>(), 4) + "\n";
+         FormatNumber(s["real_time_factor"].get<double>(), 4) + "; evaluation " +
+         s["evaluation"].get<std::string>();
+  if (s["native_build_s"].get<double>() > 0.0)
+    out += " in " + FormatNumber(s["native_build_s"].get<double>(), 3) + " s before the run";
+  out += "\n";
   if (!s["metrics"].empty()) {
     out += "  results:\n";
     for (auto it = s["metrics"].begin(); it != s["metrics"].end(); ++it)

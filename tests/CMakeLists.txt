@@ -17,6 +17,7 @@ add_executable(skidflow_tests
   engine/case_test.cpp
   engine/repository_test.cpp
   engine/trim_metrics_test.cpp
+  engine/native_test.cpp
   diagrams/brake_test.cpp
   diagrams/hydraulics_test.cpp
   diagrams/flywheel_test.cpp
@@ -32,4 +33,5 @@ add_executable(skidflow_tests
 )
 target_link_libraries(skidflow_tests PRIVATE skidflow_test_main skidflow_twin)
 add_dependencies(skidflow_tests diagram_run diagram_dot)
-catch_discover_tests(skidflow_tests)
+# Natively compiled models are cached inside the build tree, not in the user's cache.
+catch_discover_tests(skidflow_tests PROPERTIES ENVIRONMENT "SKIDFLOW_CACHE_DIR=${CMAKE_BINARY_DIR}/native_cache")

@@ -48,6 +48,14 @@ Model LinkDiagramText(const std::string& json, bool open_inputs) {
   return Link(SingleDiagramCase(WriteTemp("diagram.json", json)), options);
 }
 
+std::vector<std::string> JsonFilesUnder(const std::string& folder) {
+  std::vector<std::string> files;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(SourcePath(folder)))
+    if (entry.is_regular_file() && entry.path().extension() == ".json") files.push_back(entry.path().string());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
 Model LinkDiagramFile(const std::string& relative_path) {
   LinkOptions options;
   options.open_inputs = true;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "engine/case.h"
 #include "engine/linker.h"
@@ -14,6 +15,8 @@ namespace skidflow::test {
 std::string WriteTemp(const std::string& name, const std::string& content);
 // The repository's root folder.
 std::string SourcePath(const std::string& relative);
+// Every .json file below a repository folder, sorted.
+std::vector<std::string> JsonFilesUnder(const std::string& folder);
 
 // Links a diagram given as JSON text, alone; with open inputs, its interface inputs are
 // external signals the test sets.

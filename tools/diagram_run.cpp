@@ -17,9 +17,9 @@ int main(int argc, char** argv) {
       "time or the stop condition, writes the recorded signals as CSV and prints a summary.\n"
       "Exit status 0 on success; on any error, a message on stderr, exit status 1 (2 for bad "
       "command-line use), and no output file is left half-written."};
-  std::string case_path, out_path, summary_path, solver;
+  std::string case_path, out_path, summary_path, solver, evaluation;
   std::vector<std::string> sets;
-  double dt = 0.0, t_end = 0.0, interval = -1.0;
+  double dt = 0.0, t_end = 0.0, interval = -1.0, rtol = 0.0, atol = 0.0, max_step = -1.0;
   app.add_option("case", case_path, "the case JSON file")->required();
   app.add_option("--set", sets,
                  "override a parameter: NAME=VALUE in its declared unit, or NAME=VALUE UNIT; NAME "
@@ -29,6 +29,12 @@ int main(int argc, char** argv) {
   app.add_option("--solver", solver, "override the case's solver: rk4, dopri5 or cvode (stiff BDF)");
   app.add_option("--dt", dt, "override the step (rk4) or first step (dopri5), s");
   app.add_option("--t-end", t_end, "override the end time, s");
+  app.add_option("--evaluation", evaluation,
+                 "override the case's evaluation: interpreted (block by block) or native (compiled "
+                 "by the system's C++ compiler, cached; the same numbers, faster)");
+  app.add_option("--rtol", rtol, "override the relative tolerance (dopri5, cvode)");
+  app.add_option("--atol", atol, "override the absolute tolerance, internal units (dopri5, cvode)");
+  app.add_option("--max-step", max_step, "override the largest step, s (0: unlimited)");
   app.add_option("--interval", interval, "override the recording interval, s (0: every step)");
   try {
     app.parse(argc, argv);
@@ -42,8 +48,18 @@ int main(int argc, char** argv) {
         throw InputError({Problem{Location{"--solver", "", "", ""}, "expected rk4, dopri5 or cvode, got " + solver}});
       c.run.solver = solver;
     }
-    if (dt < 0.0 || t_end < 0.0)
-      throw InputError({Problem{Location{"command line", "", "", ""}, "--dt and --t-end must be positive"}});
+    if (!evaluation.empty()) {
+      if (evaluation != "interpreted" && evaluation != "native")
+        throw InputError({Problem{Location{"--evaluation", "", "", ""},
+                                  "expected interpreted or native, got " + evaluation}});
+      c.run.evaluation = evaluation;
+    }
+    if (dt < 0.0 || t_end < 0.0 || rtol < 0.0 || atol < 0.0)
+      throw InputError({Problem{Location{"command line", "", "", ""},
+                                "--dt, --t-end, --rtol and --atol must be positive"}});
+    if (rtol > 0.0) c.run.rtol = rtol;
+    if (atol > 0.0) c.run.atol = atol;
+    if (max_step >= 0.0) c.run.max_step = max_step;
     if (interval >= 0.0) c.record.interval = interval;
     if (dt > 0.0) c.run.dt = dt;
     if (t_end > 0.0) c.run.t_end = t_end;

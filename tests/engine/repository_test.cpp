@@ -10,16 +10,6 @@
 using namespace skidflow;
 using namespace skidflow::test;
 
-namespace {
-std::vector<std::string> JsonFilesUnder(const std::string& folder) {
-  std::vector<std::string> files;
-  for (const auto& entry : std::filesystem::recursive_directory_iterator(SourcePath(folder)))
-    if (entry.is_regular_file() && entry.path().extension() == ".json") files.push_back(entry.path().string());
-  std::sort(files.begin(), files.end());
-  return files;
-}
-}  // namespace
-
 TEST_CASE("every diagram in the repository links and is dimensionally consistent", "[repository][dimension]") {
   std::vector<std::string> files = JsonFilesUnder("diagrams");
   REQUIRE_FALSE(files.empty());

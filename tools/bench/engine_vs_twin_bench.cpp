@@ -1,9 +1,11 @@
 // Engine overhead and end-to-end speed. Run: build/bench_engine
-//  - one derivative evaluation of the brake on line option c: the engine's linked diagrams
-//    against the hand-written twin (tools/bench/twin_brake_line.h), same state, same work;
-//  - a 0.05 s fixed-step RK4 run of both, same step;
-//  - one derivative evaluation of the whole default F-111 flywheel case;
-//  - the default F-111 stop end to end, with its real-time factor, steps and evaluations.
+//  - one derivative evaluation of the brake on line option c: the engine's linked diagrams,
+//    interpreted and native (engine/native_model.h), against the hand-written twin
+//    (tools/bench/twin_brake_line.h), same state, same work;
+//  - a 0.05 s fixed-step RK4 run of the three, same step;
+//  - one derivative evaluation of the whole default F-111 flywheel case, both ways;
+//  - the default F-111 stop end to end, both ways, with its real-time factor, steps and
+//    evaluations (the native code is built before the clock starts, as in diagram_run).
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -11,6 +13,7 @@
 
 #include "engine/case.h"
 #include "engine/linker.h"
+#include "engine/native_model.h"
 #include "engine/rk4.h"
 #include "engine/simulation.h"
 #include "tools/bench/twin_brake_line.h"
@@ -31,9 +34,15 @@ class ModelSystem : public OdeSystem {
   Model& m_;
 };
 
+// state.range(0): 1 for native evaluation, 0 for interpreted.
+void UseEvaluation(Model& model, const benchmark::State& state) {
+  if (state.range(0) == 1) UseNativeEvaluation(model);
+}
+
 void BM_EngineDerivative_BrakeLine(benchmark::State& state) {
   Case c = LoadCase(kRoot + "/cases/examples/brake_line_c.json");
   Model model = Link(c);
+  UseEvaluation(model, state);
   std::vector<double> x(model.num_states()), xdot(model.num_states());
   model.InitialState(x.data());
   model.ResetModes(0.0);
@@ -42,7 +51,7 @@ void BM_EngineDerivative_BrakeLine(benchmark::State& state) {
     benchmark::DoNotOptimize(xdot.data());
   }
 }
-BENCHMARK(BM_EngineDerivative_BrakeLine);
+BENCHMARK(BM_EngineDerivative_BrakeLine)->ArgName("native")->Arg(0)->Arg(1);
 
 void BM_TwinDerivative_BrakeLine(benchmark::State& state) {
   bench::BrakeLineTwin twin(1500, 0.01, 100);
@@ -66,6 +75,7 @@ void Rk4Run(OdeSystem& system, std::vector<double>& x, double t_end, double dt) 
 void BM_EngineRk4Run_BrakeLine(benchmark::State& state) {
   Case c = LoadCase(kRoot + "/cases/examples/brake_line_c.json");
   Model model = Link(c);
+  UseEvaluation(model, state);
   ModelSystem system(model);
   for (auto _ : state) {
     std::vector<double> x(model.num_states());
@@ -75,7 +85,7 @@ void BM_EngineRk4Run_BrakeLine(benchmark::State& state) {
     benchmark::DoNotOptimize(x.data());
   }
 }
-BENCHMARK(BM_EngineRk4Run_BrakeLine)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EngineRk4Run_BrakeLine)->Unit(benchmark::kMillisecond)->ArgName("native")->Arg(0)->Arg(1);
 
 void BM_TwinRk4Run_BrakeLine(benchmark::State& state) {
   bench::BrakeLineTwin twin(1500, 0.01, 100);
@@ -91,6 +101,7 @@ BENCHMARK(BM_TwinRk4Run_BrakeLine)->Unit(benchmark::kMillisecond);
 void BM_F111Derivative(benchmark::State& state) {
   Case c = LoadCase(kRoot + "/cases/f111_flywheel_modulated.json");
   Model model = Link(c);
+  UseEvaluation(model, state);
   std::vector<double> x(model.num_states()), xdot(model.num_states());
   model.InitialState(x.data());
   model.ResetModes(0.0);
@@ -101,10 +112,11 @@ void BM_F111Derivative(benchmark::State& state) {
   state.counters["blocks"] = static_cast<double>(model.blocks().size());
   state.counters["states"] = model.num_states();
 }
-BENCHMARK(BM_F111Derivative);
+BENCHMARK(BM_F111Derivative)->ArgName("native")->Arg(0)->Arg(1);
 
 void BM_F111Stop(benchmark::State& state) {
   Case c = LoadCase(kRoot + "/cases/f111_flywheel_modulated.json");
+  c.run.evaluation = state.range(0) == 1 ? "native" : "interpreted";
   RunResult last;
   for (auto _ : state) {
     Model model = Link(c);
@@ -116,7 +128,7 @@ void BM_F111Stop(benchmark::State& state) {
   state.counters["rejected"] = static_cast<double>(last.stats.rejected);
   state.counters["evaluations"] = static_cast<double>(last.stats.evaluations);
 }
-BENCHMARK(BM_F111Stop)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_F111Stop)->Unit(benchmark::kSecond)->Iterations(1)->ArgName("native")->Arg(0)->Arg(1);
 
 }  // namespace
 
