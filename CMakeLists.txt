@@ -52,6 +52,7 @@ add_library(skidflow_engine STATIC
   engine/dot_export.cpp
   engine/native_code.cpp
   engine/native_model.cpp
+  engine/jacobian_pattern.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/native_kernels_text.cpp
   blocks/block.cpp
   blocks/registry.cpp
@@ -73,7 +74,8 @@ add_library(skidflow_engine STATIC
 )
 target_include_directories(skidflow_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(skidflow_engine PUBLIC nlohmann_json::nlohmann_json Boost::boost Eigen3::Eigen
-  SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared)
+  SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared
+  SUNDIALS::sunlinsolklu_shared SUNDIALS::sunmatrixsparse_shared)
 target_compile_options(skidflow_engine PRIVATE ${SKIDFLOW_WARNINGS})
 # The compiler that builds skidflow also compiles models for native evaluation.
 set_source_files_properties(engine/native_model.cpp PROPERTIES

@@ -1,10 +1,13 @@
 #include "engine/cvode_stepper.h"
 
+#include <cfloat>
 #include <cmath>
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sunlinsol/sunlinsol_dense.h>
+#include <sunlinsol/sunlinsol_klu.h>
 #include <sunmatrix/sunmatrix_dense.h>
+#include <sunmatrix/sunmatrix_sparse.h>
 
 #include "engine/error.h"
 
@@ -20,6 +23,9 @@ struct CvodeStepper::Impl {
   std::exception_ptr failure;  // an exception from the model, carried across the C library
   bool initialized = false;
   int size = 0;
+  const JacobianPattern* pattern = nullptr;  // set: sparse Jacobian by column groups
+  std::vector<double> increments;            // of the difference quotients, per column
+  long jacobian_evaluations = 0;             // derivative evaluations made for Jacobians
 };
 
 namespace {
@@ -31,6 +37,59 @@ int Rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
   } catch (...) {
     impl->failure = std::current_exception();
     return -1;  // unrecoverable: CVode returns, and Step rethrows the model's own message
+  }
+  return 0;
+}
+
+// The Jacobian by difference quotients, one perturbed evaluation per column group
+// (engine/jacobian_pattern.h), with the increments of CVODE's dense difference quotients
+// (cvLsDenseDQJac: sqrt(unit roundoff) relative, bounded below by the error weights).
+int SparseJacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix jacobian, void* user_data,
+                   N_Vector weights, N_Vector perturbed, N_Vector perturbed_f) {
+  auto* s = static_cast<CvodeStepper::Impl*>(user_data);
+  try {
+    const JacobianPattern& p = *s->pattern;
+    const int n = p.size;
+    const double* yv = N_VGetArrayPointer(y);
+    const double* fv = N_VGetArrayPointer(fy);
+    CVodeGetErrWeights(s->memory, weights);
+    const double* w = N_VGetArrayPointer(weights);
+    double h = 0.0;
+    CVodeGetCurrentStep(s->memory, &h);
+    const double fnorm = N_VWrmsNorm(fy, weights);
+    const double min_increment =
+        fnorm != 0.0 ? 1000.0 * std::abs(h) * DBL_EPSILON * n * fnorm : 1.0;
+    const double relative = std::sqrt(DBL_EPSILON);
+    // SUNMatZero, which CVODE calls first, clears the structure too: write it each time.
+    sunindextype* start = SUNSparseMatrix_IndexPointers(jacobian);
+    sunindextype* row = SUNSparseMatrix_IndexValues(jacobian);
+    double* value = SUNSparseMatrix_Data(jacobian);
+    sunindextype k = 0;
+    for (int j = 0; j < n; ++j) {
+      start[j] = k;
+      for (int i : p.rows_of_column[static_cast<std::size_t>(j)]) row[k++] = i;
+    }
+    start[n] = k;
+    double* yp = N_VGetArrayPointer(perturbed);
+    double* fp = N_VGetArrayPointer(perturbed_f);
+    for (int i = 0; i < n; ++i) yp[i] = yv[i];
+    for (const std::vector<int>& group : p.groups) {
+      for (int j : group) {
+        double inc = std::max(relative * std::abs(yv[j]), min_increment / w[j]);
+        yp[j] = yv[j] + inc;
+        s->increments[static_cast<std::size_t>(j)] = yp[j] - yv[j];  // as represented
+      }
+      s->system->Derivative(t, yp, fp);
+      ++s->jacobian_evaluations;
+      for (int j : group) {
+        const double inc = s->increments[static_cast<std::size_t>(j)];
+        for (sunindextype e = start[j]; e < start[j + 1]; ++e) value[e] = (fp[row[e]] - fv[row[e]]) / inc;
+        yp[j] = yv[j];
+      }
+    }
+  } catch (...) {
+    s->failure = std::current_exception();
+    return -1;
   }
   return 0;
 }
@@ -49,10 +108,7 @@ CvodeStepper::CvodeStepper(const StepperSettings& settings, int size)
   if (SUNContext_Create(nullptr, &impl_->context) != 0) throw std::runtime_error("cvode: cannot create a SUNDIALS context");
   impl_->y = N_VNew_Serial(size > 0 ? size : 1, impl_->context);
   impl_->memory = CVodeCreate(CV_BDF, impl_->context);
-  impl_->matrix = SUNDenseMatrix(size > 0 ? size : 1, size > 0 ? size : 1, impl_->context);
-  impl_->solver = SUNLinSol_Dense(impl_->y, impl_->matrix, impl_->context);
-  if (!impl_->y || !impl_->memory || !impl_->matrix || !impl_->solver)
-    throw std::runtime_error("cvode: cannot allocate the solver");
+  if (!impl_->y || !impl_->memory) throw std::runtime_error("cvode: cannot allocate the solver");
 }
 
 CvodeStepper::~CvodeStepper() {
@@ -63,6 +119,55 @@ CvodeStepper::~CvodeStepper() {
   if (impl_->context) SUNContext_Free(&impl_->context);
 }
 
+void CvodeStepper::Initialize(OdeSystem& system, double t) {
+  Impl& s = *impl_;
+  if (CVodeInit(s.memory, Rhs, t, s.y) != CV_SUCCESS) throw SimulationError(t, "cvode: cannot initialize the solver");
+  CVodeSetUserData(s.memory, &s);
+  CVodeSStolerances(s.memory, settings_.rtol, settings_.atol);
+  const JacobianPattern* pattern = system.pattern();
+  const sunindextype n = s.size > 0 ? s.size : 1;
+  if (pattern && pattern->size == s.size && s.size > 0) {
+    s.pattern = pattern;
+    s.increments.assign(static_cast<std::size_t>(s.size), 0.0);
+    s.matrix = SUNSparseMatrix(n, n, pattern->nonzeros(), CSC_MAT, s.context);
+    s.solver = s.matrix ? SUNLinSol_KLU(s.y, s.matrix, s.context) : nullptr;
+  } else {
+    s.matrix = SUNDenseMatrix(n, n, s.context);
+    s.solver = s.matrix ? SUNLinSol_Dense(s.y, s.matrix, s.context) : nullptr;
+  }
+  if (!s.matrix || !s.solver) throw std::runtime_error("cvode: cannot allocate the linear solver");
+  CVodeSetLinearSolver(s.memory, s.solver, s.matrix);
+  if (s.pattern) CVodeSetJacFn(s.memory, SparseJacobian);
+  CVodeSetMaxNumSteps(s.memory, 1000000);
+  if (settings_.max_step > 0.0) CVodeSetMaxStep(s.memory, settings_.max_step);
+  if (settings_.dt > 0.0) CVodeSetInitStep(s.memory, settings_.dt);
+  CVodeSetErrHandlerFn(s.memory, [](int, const char*, const char*, char*, void*) {}, nullptr);
+  s.initialized = true;
+}
+
+// CVODE's counters as of now, since its last (re)initialization.
+StepperStats CvodeStepper::SegmentCounters() const {
+  void* m = impl_->memory;
+  StepperStats c;
+  c.steps = Counter(m, CVodeGetNumSteps);
+  c.rejected = Counter(m, CVodeGetNumErrTestFails) + Counter(m, CVodeGetNumNonlinSolvConvFails);
+  c.evaluations = Counter(m, CVodeGetNumRhsEvals) + Counter(m, CVodeGetNumLinRhsEvals);
+  c.jacobians = Counter(m, CVodeGetNumJacEvals);
+  c.factorizations = Counter(m, CVodeGetNumLinSolvSetups);
+  c.newton_iterations = Counter(m, CVodeGetNumNonlinSolvIters);
+  return c;
+}
+
+// The counters restart with the solver: base_ holds the finished segments' sums.
+void CvodeStepper::AddCounters(const StepperStats& segment, StepperStats& total) {
+  total.steps += segment.steps;
+  total.rejected += segment.rejected;
+  total.evaluations += segment.evaluations;
+  total.jacobians += segment.jacobians;
+  total.factorizations += segment.factorizations;
+  total.newton_iterations += segment.newton_iterations;
+}
+
 void CvodeStepper::Step(OdeSystem& system, double& t, std::vector<double>& x, std::vector<double>& f,
                         double t_limit) {
   Impl& s = *impl_;
@@ -70,25 +175,13 @@ void CvodeStepper::Step(OdeSystem& system, double& t, std::vector<double>& x, st
   const std::size_t n = x.size();
   double* y = N_VGetArrayPointer(s.y);
   if (restart_) {
-    // Counters restart with the solver: keep what the earlier segments counted.
-    if (s.initialized) {
-      base_steps_ += Counter(s.memory, CVodeGetNumSteps);
-      base_failures_ += Counter(s.memory, CVodeGetNumErrTestFails) + Counter(s.memory, CVodeGetNumNonlinSolvConvFails);
-      base_evaluations_ += Counter(s.memory, CVodeGetNumRhsEvals) + Counter(s.memory, CVodeGetNumLinRhsEvals);
-    }
     for (std::size_t i = 0; i < n; ++i) y[i] = x[i];
-    int status = s.initialized ? CVodeReInit(s.memory, t, s.y) : CVodeInit(s.memory, Rhs, t, s.y);
-    if (!s.initialized && status == CV_SUCCESS) {
-      CVodeSetUserData(s.memory, &s);
-      CVodeSStolerances(s.memory, settings_.rtol, settings_.atol);
-      CVodeSetLinearSolver(s.memory, s.solver, s.matrix);
-      CVodeSetMaxNumSteps(s.memory, 1000000);
-      if (settings_.max_step > 0.0) CVodeSetMaxStep(s.memory, settings_.max_step);
-      if (settings_.dt > 0.0) CVodeSetInitStep(s.memory, settings_.dt);
-      CVodeSetErrHandlerFn(s.memory, [](int, const char*, const char*, char*, void*) {}, nullptr);
+    if (!s.initialized) {
+      Initialize(system, t);
+    } else {
+      AddCounters(SegmentCounters(), base_);
+      if (CVodeReInit(s.memory, t, s.y) != CV_SUCCESS) throw SimulationError(t, "cvode: cannot reinitialize the solver");
     }
-    if (status != CV_SUCCESS) throw SimulationError(t, "cvode: cannot (re)initialize the solver");
-    s.initialized = true;
     restart_ = false;
   }
   CVodeSetStopTime(s.memory, t_limit);
@@ -109,11 +202,9 @@ void CvodeStepper::Step(OdeSystem& system, double& t, std::vector<double>& x, st
   // The derivative at the new point, which also leaves the model's signals there.
   system.Derivative(t, x.data(), f.data());
   ++extra_evaluations_;
-  stats_.steps = base_steps_ + Counter(s.memory, CVodeGetNumSteps);
-  stats_.rejected = base_failures_ + Counter(s.memory, CVodeGetNumErrTestFails) +
-                    Counter(s.memory, CVodeGetNumNonlinSolvConvFails);
-  stats_.evaluations = base_evaluations_ + Counter(s.memory, CVodeGetNumRhsEvals) +
-                       Counter(s.memory, CVodeGetNumLinRhsEvals) + extra_evaluations_;
+  stats_ = base_;
+  AddCounters(SegmentCounters(), stats_);
+  stats_.evaluations += s.jacobian_evaluations + extra_evaluations_;
 }
 
 }  // namespace skidflow

@@ -1,7 +1,10 @@
-// SUNDIALS CVODE's variable-order BDF with a dense Newton solver (difference-quotient
-// Jacobian), for stiff models: the hydraulics' orifices near zero pressure drop and the
-// stiff friction regions make explicit steps tiny. Steps one internal CVODE step at a time
-// so that the simulation can switch modes, record and test the stop condition between steps.
+// SUNDIALS CVODE's variable-order BDF with a Newton solver, for stiff models: the hydraulics'
+// orifices near zero pressure drop and the stiff friction regions make explicit steps tiny.
+// Where the system gives its Jacobian pattern (a linked model does, engine/jacobian_pattern.h)
+// the Jacobian is a sparse matrix formed by one difference quotient per column group and
+// factored by KLU (SuiteSparse); otherwise it is dense, by CVODE's own difference quotients and
+// dense LU. Steps one internal CVODE step at a time so that the simulation can switch modes,
+// record and test the stop condition between steps.
 #pragma once
 
 #include <exception>
@@ -23,14 +26,18 @@ class CvodeStepper : public Stepper {
   // After a mode change or a state projection the history is invalid: start anew.
   void Restart() override { restart_ = true; }
 
-  struct Impl;  // the SUNDIALS objects; public only so that the C callback can name it
+  struct Impl;  // the SUNDIALS objects; public only so that the C callbacks can name it
 
  private:
+  void Initialize(OdeSystem& system, double t);
+  StepperStats SegmentCounters() const;
+  static void AddCounters(const StepperStats& segment, StepperStats& total);
+
   std::unique_ptr<Impl> impl_;
   StepperSettings settings_;
   bool restart_ = true;
-  long extra_evaluations_ = 0;
-  long base_steps_ = 0, base_failures_ = 0, base_evaluations_ = 0;
+  long extra_evaluations_ = 0;  // the derivative at each new point
+  StepperStats base_;           // CVODE's counts before its last restart
 };
 
 }  // namespace skidflow

@@ -1,8 +1,11 @@
 #include "engine/metrics.h"
 
 #include <cmath>
+#include <complex>
 #include <limits>
 #include <numbers>
+
+#include <unsupported/Eigen/FFT>
 
 #include "engine/error.h"
 
@@ -193,8 +196,31 @@ void Metrics::Update(double t, const double* y) {
 }
 
 namespace {
+// |sum r_i e^(i w t_i)|^2, the periodogram of r at angular frequency w. The phase advances by
+// rotation from sample to sample (a new rotation only where the interval changes), and is
+// set exactly every 256 samples so that rounding cannot build up.
+double Periodogram(const std::vector<double>& t, const std::vector<double>& r, double w) {
+  std::complex<double> sum = 0.0, phase = 0.0, rotation = 1.0;
+  double rotation_dt = -1.0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (i % 256 == 0) phase = std::polar(1.0, w * t[i]);
+    sum += r[i] * phase;
+    if (i + 1 == t.size()) break;
+    const double dt = t[i + 1] - t[i];
+    if (std::abs(dt - rotation_dt) > 1e-12 * std::abs(dt)) {
+      rotation = std::polar(1.0, w * dt);
+      rotation_dt = dt;
+    }
+    phase *= rotation;
+  }
+  return std::norm(sum);
+}
+
 // The frequency of the largest spectral peak of a uniformly sampled series, its mean and
-// linear trend removed, between f_min (or two cycles over the record) and the Nyquist frequency.
+// linear trend removed, between f_min (or two cycles over the record) and the Nyquist
+// frequency: the largest bin of an FFT zero-padded to at least twice the record (so bins are
+// at most half the resolution 1/span apart), then a golden-section search of the exact
+// periodogram within a bin either side.
 double DominantFrequency(const std::vector<double>& t, const std::vector<double>& y, double f_min) {
   const std::size_t n = t.size();
   if (n < 8) return 0.0;
@@ -208,22 +234,24 @@ double DominantFrequency(const std::vector<double>& t, const std::vector<double>
   for (std::size_t i = 0; i < n; ++i) r[i] = y[i] - offset - slope * t[i];
   const double span = t.back() - t.front(), dt = span / (nn - 1);
   const double f_lo = std::max(2.0 / span, f_min), f_hi = 0.5 / dt;
-  auto power = [&](double f) {
-    double c = 0, s = 0, w = 2 * std::numbers::pi * f;
-    for (std::size_t i = 0; i < n; ++i) {
-      c += r[i] * std::cos(w * t[i]);
-      s += r[i] * std::sin(w * t[i]);
-    }
-    return c * c + s * s;
-  };
-  // A grid of half the frequency resolution 1/span, then a golden refinement at the peak.
-  double best_f = f_lo, best_p = -1;
-  const double step = 0.5 / span;
-  for (double f = f_lo; f <= f_hi; f += step) {
-    double p = power(f);
+  if (!(f_lo < f_hi)) return 0.0;
+  std::size_t padded = 1;
+  while (padded < 2 * n) padded *= 2;
+  std::vector<double> input(padded, 0.0);
+  std::copy(r.begin(), r.end(), input.begin());
+  std::vector<std::complex<double>> spectrum;
+  Eigen::FFT<double> fft;
+  fft.fwd(spectrum, input);
+  const double bin = 1.0 / (static_cast<double>(padded) * dt);
+  double best_f = f_lo, best_p = -1.0;
+  for (std::size_t k = 0; k <= padded / 2; ++k) {
+    const double f = static_cast<double>(k) * bin;
+    if (f < f_lo || f > f_hi) continue;
+    const double p = std::norm(spectrum[k]);
     if (p > best_p) { best_p = p; best_f = f; }
   }
-  double a = std::max(f_lo, best_f - step), b = std::min(f_hi, best_f + step);
+  auto power = [&](double f) { return Periodogram(t, r, 2 * std::numbers::pi * f); };
+  double a = std::max(f_lo, best_f - bin), b = std::min(f_hi, best_f + bin);
   for (int k = 0; k < 40; ++k) {
     double m1 = b - (b - a) / 1.618033988749895, m2 = a + (b - a) / 1.618033988749895;
     if (power(m1) > power(m2)) b = m2; else a = m1;

@@ -12,8 +12,9 @@ namespace skidflow {
 
 class Simulation::System : public OdeSystem {
  public:
-  explicit System(Model& model) : model_(model) {}
+  explicit System(Model& model) : model_(model), pattern_(FindJacobianPattern(model)) {}
   int size() const override { return model_.num_states(); }
+  const JacobianPattern* pattern() const override { return &pattern_; }
   // Checks every evaluation, stages included, so that a NaN is traced to the block and the
   // stage where it first appears rather than to the state it later spoils.
   void Derivative(double t, const double* x, double* xdot) override {
@@ -28,6 +29,7 @@ class Simulation::System : public OdeSystem {
 
  private:
   Model& model_;
+  JacobianPattern pattern_;
 };
 
 Simulation::Simulation(Model& model, const RunSettings& run, const RecordSettings& record,

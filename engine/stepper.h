@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "engine/jacobian_pattern.h"
+
 namespace skidflow {
 
 class OdeSystem {
@@ -14,12 +16,17 @@ class OdeSystem {
   virtual ~OdeSystem() = default;
   virtual int size() const = 0;
   virtual void Derivative(double t, const double* x, double* xdot) = 0;
+  // Which derivatives depend on which states, if the system knows (implicit solvers then
+  // difference and factor only those entries); nullptr: assume a dense Jacobian.
+  virtual const JacobianPattern* pattern() const { return nullptr; }
 };
 
 struct StepperStats {
   long steps = 0;        // accepted
   long rejected = 0;     // adaptive steps refused by the error control
   long evaluations = 0;  // calls of f
+  // Implicit solvers only: Jacobians formed, Newton matrices factored, Newton iterations.
+  long jacobians = 0, factorizations = 0, newton_iterations = 0;
 };
 
 class Stepper {

@@ -12,6 +12,9 @@ Json RunSummaryJson(const Model& model, const Case& the_case, const RunResult& r
   s["rejected_steps"] = result.stats.rejected;
   s["derivative_evaluations"] = result.stats.evaluations;
   s["output_evaluations"] = result.output_evaluations;
+  s["jacobians"] = result.stats.jacobians;
+  s["factorizations"] = result.stats.factorizations;
+  s["newton_iterations"] = result.stats.newton_iterations;
   s["mode_changes"] = result.mode_changes;
   s["wall_time_s"] = result.wall_seconds;
   s["evaluation"] = result.evaluation;
@@ -43,6 +46,10 @@ std::string RunSummaryText(const Json& s) {
          std::to_string(s["derivative_evaluations"].get<long>()) + " (+" +
          std::to_string(s["output_evaluations"].get<long>()) + " for output), mode changes " +
          std::to_string(s["mode_changes"].get<long>()) + "\n";
+  if (s["jacobians"].get<long>() > 0)
+    out += "  implicit solver: " + std::to_string(s["jacobians"].get<long>()) + " Jacobians, " +
+           std::to_string(s["factorizations"].get<long>()) + " factorizations, " +
+           std::to_string(s["newton_iterations"].get<long>()) + " Newton iterations\n";
   if (s["trim_iterations"].get<int>() > 0)
     out += "  started in static equilibrium (trim: " + std::to_string(s["trim_iterations"].get<int>()) + " Newton iterations)\n";
   out += "  wall time " + FormatNumber(s["wall_time_s"].get<double>(), 4) + " s, real-time factor " +
