@@ -81,6 +81,10 @@ class Block {
   // inside a limit). Returns true if the mode changed, so that the derivative must be
   // evaluated again and a multistep solver restarted; a projection alone does not count.
   virtual bool UpdateMode(double /*t*/, double* /*x*/, const double* /*y*/) { return false; }
+  // Whether UpdateMode and NextBreakpoint do anything, so that the simulation asks only
+  // those blocks between steps.
+  virtual bool has_modes() const { return false; }
+  virtual bool has_breakpoints() const { return false; }
   // The earliest time after t at which the block changes abruptly by itself (a step
   // source's switching time), so that the solver can land on it; infinity if none.
   virtual double NextBreakpoint(double /*t*/) const { return std::numeric_limits<double>::infinity(); }

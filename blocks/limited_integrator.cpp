@@ -32,6 +32,7 @@ class LimitedIntegratorBlock : public Block {
     initial_ = value;
     return true;
   }
+  bool has_modes() const override { return true; }
   void ResetMode(double /*t*/) override {
     SetMode(initial_ >= upper_ ? Mode::kUpper : (initial_ <= lower_ ? Mode::kLower : Mode::kFree));
   }

@@ -17,6 +17,7 @@ class RampBlock : public Block {
     w.Statement(w.Y(output_slot_) + " = kernels::Ramp(t, " + w.Constant(start_) + ", " +
                 w.Constant(duration_) + ", " + w.Constant(from_) + ", " + w.Constant(to_) + ");");
   }
+  bool has_breakpoints() const override { return true; }
   // The ramp is continuous; its corners are breakpoints so that no step straddles them.
   double NextBreakpoint(double t) const override {
     if (t < start_) return start_;

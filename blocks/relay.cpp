@@ -21,6 +21,7 @@ class RelayBlock : public Block {
   void EmitOutput(CodeWriter& w) const override {
     w.Statement(w.Y(output_slot_) + " = " + w.Mode(&output_) + ";");
   }
+  bool has_modes() const override { return true; }
   void ResetMode(double /*t*/) override { SetOn(initially_on_); }
   bool UpdateMode(double /*t*/, double* /*x*/, const double* y) override {
     double u = y[inputs_[0].slot];

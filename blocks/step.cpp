@@ -13,6 +13,8 @@ class StepBlock : public Block {
   void EmitOutput(CodeWriter& w) const override {
     w.Statement(w.Y(output_slot_) + " = " + w.Mode(&output_) + ";");
   }
+  bool has_modes() const override { return true; }
+  bool has_breakpoints() const override { return true; }
   void ResetMode(double t) override { SetStepped(t >= time_); }
   bool UpdateMode(double t, double* /*x*/, const double* /*y*/) override {
     bool before = stepped_;

@@ -9,6 +9,7 @@
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunmatrix/sunmatrix_sparse.h>
 
+#include "engine/compiled_sundials_kernels.h"
 #include "engine/error.h"
 
 namespace skidflow {
@@ -107,6 +108,7 @@ CvodeStepper::CvodeStepper(const StepperSettings& settings, int size)
   impl_->size = size;
   if (SUNContext_Create(nullptr, &impl_->context) != 0) throw std::runtime_error("cvode: cannot create a SUNDIALS context");
   impl_->y = N_VNew_Serial(size > 0 ? size : 1, impl_->context);
+  if (impl_->y) UseCompiledVectorKernels(impl_->y);
   impl_->memory = CVodeCreate(CV_BDF, impl_->context);
   if (!impl_->y || !impl_->memory) throw std::runtime_error("cvode: cannot allocate the solver");
 }
@@ -130,6 +132,7 @@ void CvodeStepper::Initialize(OdeSystem& system, double t) {
     s.pattern = pattern;
     s.increments.assign(static_cast<std::size_t>(s.size), 0.0);
     s.matrix = SUNSparseMatrix(n, n, pattern->nonzeros(), CSC_MAT, s.context);
+    if (s.matrix) UseCompiledSparseMatrixKernels(s.matrix);
     s.solver = s.matrix ? SUNLinSol_KLU(s.y, s.matrix, s.context) : nullptr;
   } else {
     s.matrix = SUNDenseMatrix(n, n, s.context);

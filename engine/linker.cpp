@@ -309,7 +309,8 @@ class Linker {
     for (std::size_t i = 0; i < model_.blocks_.size(); ++i) {
       Block* b = model_.blocks_[i].get();
       if (b->num_states() > 0) model_.stateful_.push_back(b);
-      model_.moded_.push_back(b);
+      if (b->has_modes()) model_.moded_.push_back(b);
+      if (b->has_breakpoints()) model_.timed_.push_back(b);
     }
     model_.signals_ = signals_.Release();
     for (std::size_t i = 0; i < model_.blocks_.size(); ++i)

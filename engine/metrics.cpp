@@ -71,6 +71,7 @@ struct Metrics::Item {
   Unit unit;
   Dimension dimension;  // of the result
   bool is_time = false;  // the signal is the time "t"
+  bool accumulates = true;  // updated every step (not an expr or a dominant frequency)
   ExpressionProgram value;  // the signal, or an expression of signals
   int column = -1;      // column in the recording, for dominant_frequency
   bool has_when = false;
@@ -93,6 +94,7 @@ Metrics::Metrics(const Model& model, const std::vector<MetricSpec>& specs, const
   for (const MetricSpec& s : specs) {
     auto item = std::make_unique<Item>();
     item->spec = s;
+    item->accumulates = s.take != "expr" && s.take != "dominant_frequency";
     try {
       item->unit = ParseUnit(s.unit_text);
     } catch (const std::invalid_argument& e) {
@@ -166,7 +168,7 @@ Metrics::Metrics(const Model& model, const std::vector<MetricSpec>& specs, const
 void Metrics::Update(double t, const double* y) {
   for (auto& p : items_) {
     Item& m = *p;
-    if (m.spec.take == "expr" || m.spec.take == "dominant_frequency") continue;
+    if (!m.accumulates) continue;
     double v = m.is_time ? t : m.value.Evaluate(y);
     bool active = !m.has_when || m.when.Evaluate(y) != 0.0;
     if (!m.started) {

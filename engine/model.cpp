@@ -55,7 +55,7 @@ bool Model::UpdateModes(double t, double* x) {
 
 double Model::NextBreakpoint(double t) const {
   double next = std::numeric_limits<double>::infinity();
-  for (const auto& b : blocks_) next = std::min(next, b->NextBreakpoint(t));
+  for (const Block* b : timed_) next = std::min(next, b->NextBreakpoint(t));
   return next;
 }
 

@@ -88,7 +88,8 @@ class Model {
   std::vector<SignalInfo> signals_;
   std::vector<std::unique_ptr<Block>> blocks_;
   std::vector<Block*> stateful_;
-  std::vector<Block*> moded_;  // every block, in order; UpdateModes is cheap where unused
+  std::vector<Block*> moded_;  // blocks with modes, in order
+  std::vector<Block*> timed_;  // blocks with breakpoints
   std::vector<InstanceInfo> instances_;
   std::vector<double> y_;
   std::shared_ptr<const NativeModel> native_;

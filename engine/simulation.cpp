@@ -109,12 +109,14 @@ void Simulation::Record(double t, const double* y, Recording& recording) const {
 }
 
 void Simulation::Check(double t, const double* x, const double* f) {
+  // v - v is 0 for a finite v and NaN otherwise, and NaN survives the sum: one pass that the
+  // compiler vectorizes, with no branch per value.
   const int n = model_.num_states();
-  bool finite = true;
-  for (int i = 0; i < n && finite; ++i) finite = std::isfinite(x[i]) && std::isfinite(f[i]);
+  double probe = 0.0;
+  for (int i = 0; i < n; ++i) probe += (x[i] - x[i]) + (f[i] - f[i]);
   const double* y = model_.y();
-  for (int i = 0; i < model_.num_signals() && finite; ++i) finite = std::isfinite(y[i]);
-  if (finite) return;
+  for (int i = 0; i < model_.num_signals(); ++i) probe += y[i] - y[i];
+  if (probe == 0.0) return;
   std::string why = model_.DiagnoseNonFinite(t, x);
   throw SimulationError(t, why.empty() ? "a value became non-finite" : why);
 }

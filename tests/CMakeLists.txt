@@ -19,6 +19,7 @@ add_executable(skidflow_tests
   engine/trim_metrics_test.cpp
   engine/native_test.cpp
   engine/jacobian_pattern_test.cpp
+  engine/sundials_kernels_test.cpp
   diagrams/brake_test.cpp
   diagrams/hydraulics_test.cpp
   diagrams/flywheel_test.cpp
