@@ -81,6 +81,11 @@ class Block {
   // inside a limit). Returns true if the mode changed, so that the derivative must be
   // evaluated again and a multistep solver restarted; a projection alone does not count.
   virtual bool UpdateMode(double /*t*/, double* /*x*/, const double* /*y*/) { return false; }
+  // Switching functions, for solvers that locate mode changes by root-finding (CVODE): each
+  // changes sign where UpdateMode would switch the mode, given the present mode. Written
+  // from the signals of an evaluation at the point asked.
+  virtual int num_roots() const { return 0; }
+  virtual void Roots(const EvalContext& /*c*/, double* /*g*/) const {}
   // Whether UpdateMode and NextBreakpoint do anything, so that the simulation asks only
   // those blocks between steps.
   virtual bool has_modes() const { return false; }

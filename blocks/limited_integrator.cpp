@@ -33,6 +33,9 @@ class LimitedIntegratorBlock : public Block {
     return true;
   }
   bool has_modes() const override { return true; }
+  // No switching functions: held on a limit by an input that tends to zero (a decaying
+  // rate), the sign of the input flickers with rounding, and a solver locating each flicker
+  // would chatter; the limit is taken and let go between steps.
   void ResetMode(double /*t*/) override {
     SetMode(initial_ >= upper_ ? Mode::kUpper : (initial_ <= lower_ ? Mode::kLower : Mode::kFree));
   }

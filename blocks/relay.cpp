@@ -22,6 +22,13 @@ class RelayBlock : public Block {
     w.Statement(w.Y(output_slot_) + " = " + w.Mode(&output_) + ";");
   }
   bool has_modes() const override { return true; }
+  // Off, it switches on where the input rises through on_above; on, off where it falls
+  // through off_below.
+  int num_roots() const override { return 1; }
+  void Roots(const EvalContext& c, double* g) const override {
+    double u = c.y[inputs_[0].slot];
+    g[0] = on_ ? u - off_below_ : u - on_above_;
+  }
   void ResetMode(double /*t*/) override { SetOn(initially_on_); }
   bool UpdateMode(double /*t*/, double* /*x*/, const double* y) override {
     double u = y[inputs_[0].slot];

@@ -27,6 +27,7 @@ struct CvodeStepper::Impl {
   const JacobianPattern* pattern = nullptr;  // set: sparse Jacobian by column groups
   std::vector<double> increments;            // of the difference quotients, per column
   long jacobian_evaluations = 0;             // derivative evaluations made for Jacobians
+  long root_evaluations = 0;                 // and for the switching functions
 };
 
 namespace {
@@ -38,6 +39,18 @@ int Rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
   } catch (...) {
     impl->failure = std::current_exception();
     return -1;  // unrecoverable: CVode returns, and Step rethrows the model's own message
+  }
+  return 0;
+}
+
+int RootFunctions(sunrealtype t, N_Vector y, sunrealtype* g, void* user_data) {
+  auto* impl = static_cast<CvodeStepper::Impl*>(user_data);
+  try {
+    impl->system->Roots(t, N_VGetArrayPointer(y), g);
+    ++impl->root_evaluations;
+  } catch (...) {
+    impl->failure = std::current_exception();
+    return -1;
   }
   return 0;
 }
@@ -141,6 +154,8 @@ void CvodeStepper::Initialize(OdeSystem& system, double t) {
   if (!s.matrix || !s.solver) throw std::runtime_error("cvode: cannot allocate the linear solver");
   CVodeSetLinearSolver(s.memory, s.solver, s.matrix);
   if (s.pattern) CVodeSetJacFn(s.memory, SparseJacobian);
+  if (system.num_roots() > 0 && CVodeRootInit(s.memory, system.num_roots(), RootFunctions) != CV_SUCCESS)
+    throw std::runtime_error("cvode: cannot set up the switching functions");
   CVodeSetMaxNumSteps(s.memory, 1000000);
   if (settings_.max_step > 0.0) CVodeSetMaxStep(s.memory, settings_.max_step);
   if (settings_.dt > 0.0) CVodeSetInitStep(s.memory, settings_.dt);
@@ -207,7 +222,7 @@ void CvodeStepper::Step(OdeSystem& system, double& t, std::vector<double>& x, st
   ++extra_evaluations_;
   stats_ = base_;
   AddCounters(SegmentCounters(), stats_);
-  stats_.evaluations += s.jacobian_evaluations + extra_evaluations_;
+  stats_.evaluations += s.jacobian_evaluations + s.root_evaluations + extra_evaluations_;
 }
 
 }  // namespace skidflow

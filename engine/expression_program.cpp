@@ -7,10 +7,23 @@
 
 namespace skidflow {
 
+void ExpressionProgram::Finish() {
+  if (code_.size() == 1 && code_[0].op == Op::kSignal) single_slot_ = code_[0].slot;
+}
+
 ExpressionProgram::ExpressionProgram(const Expression& expression) {
   Emit(expression.root());
+  Finish();
   if (max_depth_ > kMaxStack)
     throw std::invalid_argument("expression '" + expression.text() + "' nests deeper than " +
+                                std::to_string(kMaxStack) + " levels");
+}
+
+ExpressionProgram::ExpressionProgram(const Expression& expression, const ExprNode& node) {
+  Emit(node);
+  Finish();
+  if (max_depth_ > kMaxStack)
+    throw std::invalid_argument("expression '" + expression.Source(node) + "' nests deeper than " +
                                 std::to_string(kMaxStack) + " levels");
 }
 
@@ -127,6 +140,7 @@ void ExpressionProgram::Emit(const ExprNode& node) {
 }
 
 double ExpressionProgram::Evaluate(const double* signals) const {
+  if (single_slot_ >= 0) return signals[single_slot_];
   double stack[kMaxStack];
   int top = -1;
   for (const Instruction& in : code_) {

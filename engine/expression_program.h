@@ -32,6 +32,8 @@ class ExpressionProgram {
   // Compiles a resolved expression. Throws std::invalid_argument if it nests deeper than the
   // machine's stack.
   explicit ExpressionProgram(const Expression& expression);
+  // Compiles one sub-expression of a resolved expression.
+  ExpressionProgram(const Expression& expression, const ExprNode& node);
 
   double Evaluate(const double* signals) const;
   std::size_t size() const { return code_.size(); }
@@ -42,7 +44,10 @@ class ExpressionProgram {
   void Emit(const ExprNode& node);
   void Push(Instruction instruction, int stack_change);
 
+  void Finish();
+
   std::vector<Instruction> code_;
+  int single_slot_ = -1;  // the program is one signal (most metrics): read it directly
   int depth_ = 0;
   int max_depth_ = 0;
 };

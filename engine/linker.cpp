@@ -311,6 +311,10 @@ class Linker {
       if (b->num_states() > 0) model_.stateful_.push_back(b);
       if (b->has_modes()) model_.moded_.push_back(b);
       if (b->has_breakpoints()) model_.timed_.push_back(b);
+      if (b->num_roots() > 0) {
+        model_.rooted_.push_back(b);
+        model_.num_roots_ += b->num_roots();
+      }
     }
     model_.signals_ = signals_.Release();
     for (std::size_t i = 0; i < model_.blocks_.size(); ++i)

@@ -53,6 +53,14 @@ bool Model::UpdateModes(double t, double* x) {
   return changed;
 }
 
+void Model::Roots(double t, const double* x, double* g) const {
+  EvalContext c{t, x, nullptr, const_cast<double*>(y_.data())};
+  for (const Block* b : rooted_) {
+    b->Roots(c, g);
+    g += b->num_roots();
+  }
+}
+
 double Model::NextBreakpoint(double t) const {
   double next = std::numeric_limits<double>::infinity();
   for (const Block* b : timed_) next = std::min(next, b->NextBreakpoint(t));

@@ -65,6 +65,10 @@ class Model {
   // Between steps, with y() evaluated at (t, x): lets every block with modes switch.
   // Returns true if a mode or a state changed (the derivative must then be evaluated again).
   bool UpdateModes(double t, double* x);
+  // The switching functions of all blocks (Block::Roots), from the signals of the last
+  // evaluation, which must have been at (t, x).
+  int num_roots() const { return num_roots_; }
+  void Roots(double t, const double* x, double* g) const;
   // The earliest block breakpoint after t (infinity if none).
   double NextBreakpoint(double t) const;
   // Evaluates block by block at (t, x) and describes the first block whose output or
@@ -90,6 +94,8 @@ class Model {
   std::vector<Block*> stateful_;
   std::vector<Block*> moded_;  // blocks with modes, in order
   std::vector<Block*> timed_;  // blocks with breakpoints
+  std::vector<const Block*> rooted_;  // blocks with switching functions
+  int num_roots_ = 0;
   std::vector<InstanceInfo> instances_;
   std::vector<double> y_;
   std::shared_ptr<const NativeModel> native_;

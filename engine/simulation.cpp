@@ -15,6 +15,12 @@ class Simulation::System : public OdeSystem {
   explicit System(Model& model) : model_(model), pattern_(FindJacobianPattern(model)) {}
   int size() const override { return model_.num_states(); }
   const JacobianPattern* pattern() const override { return &pattern_; }
+  int num_roots() const override { return model_.num_roots(); }
+  void Roots(double t, const double* x, double* g) override {
+    scratch_.resize(static_cast<std::size_t>(model_.num_states()) + 1);
+    Derivative(t, x, scratch_.data());
+    model_.Roots(t, x, g);
+  }
   // Checks every evaluation, stages included, so that a NaN is traced to the block and the
   // stage where it first appears rather than to the state it later spoils.
   void Derivative(double t, const double* x, double* xdot) override {
@@ -30,6 +36,7 @@ class Simulation::System : public OdeSystem {
  private:
   Model& model_;
   JacobianPattern pattern_;
+  std::vector<double> scratch_;
 };
 
 Simulation::Simulation(Model& model, const RunSettings& run, const RecordSettings& record,

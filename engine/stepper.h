@@ -19,6 +19,10 @@ class OdeSystem {
   // Which derivatives depend on which states, if the system knows (implicit solvers then
   // difference and factor only those entries); nullptr: assume a dense Jacobian.
   virtual const JacobianPattern* pattern() const { return nullptr; }
+  // Switching functions of the present modes (see Block::Roots): a solver that locates their
+  // sign changes ends its step there, so that the modes switch at the right instant.
+  virtual int num_roots() const { return 0; }
+  virtual void Roots(double /*t*/, const double* /*x*/, double* /*g*/) {}
 };
 
 struct StepperStats {

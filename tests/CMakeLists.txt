@@ -30,6 +30,7 @@ add_executable(skidflow_tests
   blocks/integrators_test.cpp
   blocks/lookup_test.cpp
   blocks/nonlinear_test.cpp
+  blocks/switching_test.cpp
   tools/cli_test.cpp
   tools/twin_test.cpp
 )
