@@ -2,6 +2,7 @@
 
 #include "engine/native_model.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -16,16 +17,28 @@ class Simulation::System : public OdeSystem {
   int size() const override { return model_.num_states(); }
   const JacobianPattern* pattern() const override { return &pattern_; }
   int num_roots() const override { return model_.num_roots(); }
+  // Evaluates the model for the switching functions, and keeps the point: CVODE asks for
+  // them at the end of each step, and the simulation then asks for the derivative there.
   void Roots(double t, const double* x, double* g) override {
-    scratch_.resize(static_cast<std::size_t>(model_.num_states()) + 1);
+    const auto n = static_cast<std::size_t>(model_.num_states());
+    scratch_.resize(n + 1);
     Derivative(t, x, scratch_.data());
     model_.Roots(t, x, g);
+    root_t_ = t;
+    root_x_.assign(x, x + n);
+    root_point_valid_ = true;
   }
   // Checks every evaluation, stages included, so that a NaN is traced to the block and the
   // stage where it first appears rather than to the state it later spoils.
   void Derivative(double t, const double* x, double* xdot) override {
-    model_.Evaluate(t, x, xdot);
     const int n = model_.num_states();
+    if (RootPointIs(t, x)) {  // CVODE's last switching functions were at this very point
+      std::copy(scratch_.begin(), scratch_.begin() + n, xdot);
+      root_point_valid_ = false;
+      return;
+    }
+    root_point_valid_ = false;
+    model_.Evaluate(t, x, xdot);
     for (int i = 0; i < n; ++i)
       if (!std::isfinite(xdot[i])) {
         std::string why = model_.DiagnoseNonFinite(t, x);
@@ -36,7 +49,13 @@ class Simulation::System : public OdeSystem {
  private:
   Model& model_;
   JacobianPattern pattern_;
-  std::vector<double> scratch_;
+  bool RootPointIs(double t, const double* x) const {
+    return root_point_valid_ && t == root_t_ && std::equal(root_x_.begin(), root_x_.end(), x);
+  }
+  std::vector<double> scratch_;  // the derivative at the last switching-function point
+  std::vector<double> root_x_;
+  double root_t_ = 0.0;
+  bool root_point_valid_ = false;  // and the model's signals are still those of that point
 };
 
 Simulation::Simulation(Model& model, const RunSettings& run, const RecordSettings& record,

@@ -128,7 +128,7 @@ void BM_F111Stop(benchmark::State& state) {
   state.counters["rejected"] = static_cast<double>(last.stats.rejected);
   state.counters["evaluations"] = static_cast<double>(last.stats.evaluations);
 }
-BENCHMARK(BM_F111Stop)->Unit(benchmark::kSecond)->Iterations(1)->ArgName("native")->Arg(0)->Arg(1);
+BENCHMARK(BM_F111Stop)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3)->ArgName("native")->Arg(0)->Arg(1);
 
 }  // namespace
 
