@@ -35,7 +35,8 @@ TEST_CASE("diagram_run --help documents the options", "[cli]") {
   CommandResult r = RunCommand(kRun + " --help");
   CHECK(r.status == 0);
   CHECK_THAT(r.out, Contains("--set") && Contains("--out") && Contains("--summary") && Contains("--solver") &&
-                        Contains("--dt") && Contains("--t-end"));
+                        Contains("--dt") && Contains("--t-end") && Contains("--evaluation") &&
+                        Contains("--rtol") && Contains("--atol") && Contains("--max-step"));
 }
 
 TEST_CASE("diagram_run fails cleanly and leaves no half-written output", "[cli][bad-input]") {
@@ -52,6 +53,12 @@ TEST_CASE("diagram_run fails cleanly and leaves no half-written output", "[cli][
   CommandResult bad_solver = RunCommand(kRun + " " + kExample + " --solver euler");
   CHECK(bad_solver.status == 1);
   CHECK_THAT(bad_solver.err, Contains("expected rk4, dopri5 or cvode, got euler"));
+  CommandResult bad_evaluation = RunCommand(kRun + " " + kExample + " --evaluation compiled");
+  CHECK(bad_evaluation.status == 1);
+  CHECK_THAT(bad_evaluation.err, Contains("--evaluation") && Contains("expected interpreted or native, got compiled"));
+  CommandResult bad_tolerance = RunCommand(kRun + " " + kExample + " --rtol -1");
+  CHECK(bad_tolerance.status == 1);
+  CHECK_THAT(bad_tolerance.err, Contains("--rtol"));
   CommandResult no_case = RunCommand(kRun);
   CHECK(no_case.status == 2);
 }
@@ -66,6 +73,21 @@ TEST_CASE("diagram_run's options override the case", "[cli]") {
   CHECK(j.at("solver") == "rk4");
   CHECK(j.at("steps").get<long>() == 2000);
   CHECK(j.at("t_final_s").get<double>() == 0.02);
+}
+
+TEST_CASE("diagram_run --evaluation native gives the interpreted run's numbers", "[cli][native]") {
+  // The native code computes what the blocks compute (tests/engine/native_test.cpp), so the
+  // two summaries agree in every final value and in the step count.
+  std::string a = WriteTemp("interpreted.json", ""), b = WriteTemp("native.json", "");
+  REQUIRE(RunCommand(kRun + " " + kExample + " --evaluation interpreted --summary " + a).status == 0);
+  CommandResult r = RunCommand(kRun + " " + kExample + " --evaluation native --summary " + b);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.out, Contains("evaluation native"));
+  std::ifstream sa(a), sb(b);
+  skidflow::Json ja = skidflow::Json::parse(sa), jb = skidflow::Json::parse(sb);
+  CHECK(jb.at("evaluation").get<std::string>().rfind("native", 0) == 0);
+  CHECK(ja.at("steps") == jb.at("steps"));
+  CHECK(ja.at("final_values") == jb.at("final_values"));
 }
 
 TEST_CASE("diagram_dot draws a case in the flow-diagram style", "[cli]") {
