@@ -32,80 +32,82 @@ struct CvodeStepper::Impl {
 
 namespace {
 
-int Rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
-  auto* impl = static_cast<CvodeStepper::Impl*>(user_data);
+// Runs a callback's work. An exception from the model is kept and CVODE told the failure is
+// unrecoverable: CVode returns, and Step rethrows the model's own message.
+template <class Work>
+int Guarded(CvodeStepper::Impl* impl, Work&& work) {
   try {
-    impl->system->Derivative(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
-  } catch (...) {
-    impl->failure = std::current_exception();
-    return -1;  // unrecoverable: CVode returns, and Step rethrows the model's own message
-  }
-  return 0;
-}
-
-int RootFunctions(sunrealtype t, N_Vector y, sunrealtype* g, void* user_data) {
-  auto* impl = static_cast<CvodeStepper::Impl*>(user_data);
-  try {
-    impl->system->Roots(t, N_VGetArrayPointer(y), g);
-    ++impl->root_evaluations;
+    work();
   } catch (...) {
     impl->failure = std::current_exception();
     return -1;
   }
   return 0;
+}
+
+int Rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
+  auto* impl = static_cast<CvodeStepper::Impl*>(user_data);
+  return Guarded(impl, [&] { impl->system->Derivative(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot)); });
+}
+
+int RootFunctions(sunrealtype t, N_Vector y, sunrealtype* g, void* user_data) {
+  auto* impl = static_cast<CvodeStepper::Impl*>(user_data);
+  return Guarded(impl, [&] {
+    impl->system->Roots(t, N_VGetArrayPointer(y), g);
+    ++impl->root_evaluations;
+  });
 }
 
 // The Jacobian by difference quotients, one perturbed evaluation per column group
 // (engine/jacobian_pattern.h), with the increments of CVODE's dense difference quotients
 // (cvLsDenseDQJac: sqrt(unit roundoff) relative, bounded below by the error weights).
+void FillJacobian(CvodeStepper::Impl* s, sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix jacobian,
+                  N_Vector weights, N_Vector perturbed, N_Vector perturbed_f) {
+  const JacobianPattern& p = *s->pattern;
+  const int n = p.size;
+  const double* yv = N_VGetArrayPointer(y);
+  const double* fv = N_VGetArrayPointer(fy);
+  CVodeGetErrWeights(s->memory, weights);
+  const double* w = N_VGetArrayPointer(weights);
+  double h = 0.0;
+  CVodeGetCurrentStep(s->memory, &h);
+  const double fnorm = N_VWrmsNorm(fy, weights);
+  const double min_increment =
+      fnorm != 0.0 ? 1000.0 * std::abs(h) * DBL_EPSILON * n * fnorm : 1.0;
+  const double relative = std::sqrt(DBL_EPSILON);
+  // CVODE zeroes the matrix first, and SUNDIALS' own zero clears the structure: write it.
+  sunindextype* start = SUNSparseMatrix_IndexPointers(jacobian);
+  sunindextype* row = SUNSparseMatrix_IndexValues(jacobian);
+  double* value = SUNSparseMatrix_Data(jacobian);
+  sunindextype k = 0;
+  for (int j = 0; j < n; ++j) {
+    start[j] = k;
+    for (int i : p.rows_of_column[static_cast<std::size_t>(j)]) row[k++] = i;
+  }
+  start[n] = k;
+  double* yp = N_VGetArrayPointer(perturbed);
+  double* fp = N_VGetArrayPointer(perturbed_f);
+  for (int i = 0; i < n; ++i) yp[i] = yv[i];
+  for (const std::vector<int>& group : p.groups) {
+    for (int j : group) {
+      double inc = std::max(relative * std::abs(yv[j]), min_increment / w[j]);
+      yp[j] = yv[j] + inc;
+      s->increments[static_cast<std::size_t>(j)] = yp[j] - yv[j];  // as represented
+    }
+    s->system->Derivative(t, yp, fp);
+    ++s->jacobian_evaluations;
+    for (int j : group) {
+      const double inc = s->increments[static_cast<std::size_t>(j)];
+      for (sunindextype e = start[j]; e < start[j + 1]; ++e) value[e] = (fp[row[e]] - fv[row[e]]) / inc;
+      yp[j] = yv[j];
+    }
+  }
+}
+
 int SparseJacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix jacobian, void* user_data,
                    N_Vector weights, N_Vector perturbed, N_Vector perturbed_f) {
   auto* s = static_cast<CvodeStepper::Impl*>(user_data);
-  try {
-    const JacobianPattern& p = *s->pattern;
-    const int n = p.size;
-    const double* yv = N_VGetArrayPointer(y);
-    const double* fv = N_VGetArrayPointer(fy);
-    CVodeGetErrWeights(s->memory, weights);
-    const double* w = N_VGetArrayPointer(weights);
-    double h = 0.0;
-    CVodeGetCurrentStep(s->memory, &h);
-    const double fnorm = N_VWrmsNorm(fy, weights);
-    const double min_increment =
-        fnorm != 0.0 ? 1000.0 * std::abs(h) * DBL_EPSILON * n * fnorm : 1.0;
-    const double relative = std::sqrt(DBL_EPSILON);
-    // SUNMatZero, which CVODE calls first, clears the structure too: write it each time.
-    sunindextype* start = SUNSparseMatrix_IndexPointers(jacobian);
-    sunindextype* row = SUNSparseMatrix_IndexValues(jacobian);
-    double* value = SUNSparseMatrix_Data(jacobian);
-    sunindextype k = 0;
-    for (int j = 0; j < n; ++j) {
-      start[j] = k;
-      for (int i : p.rows_of_column[static_cast<std::size_t>(j)]) row[k++] = i;
-    }
-    start[n] = k;
-    double* yp = N_VGetArrayPointer(perturbed);
-    double* fp = N_VGetArrayPointer(perturbed_f);
-    for (int i = 0; i < n; ++i) yp[i] = yv[i];
-    for (const std::vector<int>& group : p.groups) {
-      for (int j : group) {
-        double inc = std::max(relative * std::abs(yv[j]), min_increment / w[j]);
-        yp[j] = yv[j] + inc;
-        s->increments[static_cast<std::size_t>(j)] = yp[j] - yv[j];  // as represented
-      }
-      s->system->Derivative(t, yp, fp);
-      ++s->jacobian_evaluations;
-      for (int j : group) {
-        const double inc = s->increments[static_cast<std::size_t>(j)];
-        for (sunindextype e = start[j]; e < start[j + 1]; ++e) value[e] = (fp[row[e]] - fv[row[e]]) / inc;
-        yp[j] = yv[j];
-      }
-    }
-  } catch (...) {
-    s->failure = std::current_exception();
-    return -1;
-  }
-  return 0;
+  return Guarded(s, [&] { FillJacobian(s, t, y, fy, jacobian, weights, perturbed, perturbed_f); });
 }
 
 long Counter(void* memory, int (*get)(void*, long*)) {

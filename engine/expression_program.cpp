@@ -7,21 +7,12 @@
 
 namespace skidflow {
 
-void ExpressionProgram::Finish() {
-  if (code_.size() == 1 && code_[0].op == Op::kSignal) single_slot_ = code_[0].slot;
-}
-
-ExpressionProgram::ExpressionProgram(const Expression& expression) {
-  Emit(expression.root());
-  Finish();
-  if (max_depth_ > kMaxStack)
-    throw std::invalid_argument("expression '" + expression.text() + "' nests deeper than " +
-                                std::to_string(kMaxStack) + " levels");
-}
+ExpressionProgram::ExpressionProgram(const Expression& expression)
+    : ExpressionProgram(expression, expression.root()) {}
 
 ExpressionProgram::ExpressionProgram(const Expression& expression, const ExprNode& node) {
   Emit(node);
-  Finish();
+  if (code_.size() == 1 && code_[0].op == Op::kSignal) single_slot_ = code_[0].slot;
   if (max_depth_ > kMaxStack)
     throw std::invalid_argument("expression '" + expression.Source(node) + "' nests deeper than " +
                                 std::to_string(kMaxStack) + " levels");

@@ -44,8 +44,6 @@ class ExpressionProgram {
   void Emit(const ExprNode& node);
   void Push(Instruction instruction, int stack_change);
 
-  void Finish();
-
   std::vector<Instruction> code_;
   int single_slot_ = -1;  // the program is one signal (most metrics): read it directly
   int depth_ = 0;

@@ -53,8 +53,8 @@ bool Model::UpdateModes(double t, double* x) {
   return changed;
 }
 
-void Model::Roots(double t, const double* x, double* g) const {
-  EvalContext c{t, x, nullptr, const_cast<double*>(y_.data())};
+void Model::Roots(double t, const double* x, double* g) {
+  EvalContext c{t, x, nullptr, y_.data()};
   for (const Block* b : rooted_) {
     b->Roots(c, g);
     g += b->num_roots();

@@ -68,7 +68,7 @@ class Model {
   // The switching functions of all blocks (Block::Roots), from the signals of the last
   // evaluation, which must have been at (t, x).
   int num_roots() const { return num_roots_; }
-  void Roots(double t, const double* x, double* g) const;
+  void Roots(double t, const double* x, double* g);
   // The earliest block breakpoint after t (infinity if none).
   double NextBreakpoint(double t) const;
   // Evaluates block by block at (t, x) and describes the first block whose output or

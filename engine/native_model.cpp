@@ -112,12 +112,9 @@ Generated Generate(const Model& model) {
 
 }  // namespace
 
-std::string NativeModel::Source(const Model& model) { return Generate(model).source; }
-
 std::shared_ptr<const NativeModel> NativeModel::Build(const Model& model) {
   Generated g = Generate(model);
   std::shared_ptr<NativeModel> native(new NativeModel());
-  native->source_ = g.source;
   native->constants_ = std::move(g.constants);
   native->modes_ = std::move(g.modes);
 

@@ -33,16 +33,12 @@ class NativeModel {
   void Evaluate(double t, const double* x, double* xdot, double* y) const {
     function_(t, x, xdot, y, constants_.data(), modes_.data());
   }
-  const std::string& source() const { return source_; }
   const std::string& library_path() const { return library_path_; }
   bool compiled_now() const { return compiled_now_; }  // false if found in the cache
 
-  // The C++ source of the model alone, without compiling it.
-  static std::string Source(const Model& model);
-
  private:
   NativeModel() = default;
-  std::string source_, library_path_;
+  std::string library_path_;
   bool compiled_now_ = false;
   void* handle_ = nullptr;
   Function function_ = nullptr;

@@ -39,17 +39,24 @@ void UseEvaluation(Model& model, const benchmark::State& state) {
   if (state.range(0) == 1) UseNativeEvaluation(model);
 }
 
-void BM_EngineDerivative_BrakeLine(benchmark::State& state) {
-  Case c = LoadCase(kRoot + "/cases/examples/brake_line_c.json");
+// One derivative evaluation of a case's linked model at its initial state, repeated.
+void DerivativeOfCase(benchmark::State& state, const std::string& case_file, double t) {
+  Case c = LoadCase(kRoot + case_file);
   Model model = Link(c);
   UseEvaluation(model, state);
   std::vector<double> x(model.num_states()), xdot(model.num_states());
   model.InitialState(x.data());
   model.ResetModes(0.0);
   for (auto _ : state) {
-    model.Evaluate(0.01, x.data(), xdot.data());
+    model.Evaluate(t, x.data(), xdot.data());
     benchmark::DoNotOptimize(xdot.data());
   }
+  state.counters["blocks"] = static_cast<double>(model.blocks().size());
+  state.counters["states"] = model.num_states();
+}
+
+void BM_EngineDerivative_BrakeLine(benchmark::State& state) {
+  DerivativeOfCase(state, "/cases/examples/brake_line_c.json", 0.01);
 }
 BENCHMARK(BM_EngineDerivative_BrakeLine)->ArgName("native")->Arg(0)->Arg(1);
 
@@ -99,18 +106,7 @@ void BM_TwinRk4Run_BrakeLine(benchmark::State& state) {
 BENCHMARK(BM_TwinRk4Run_BrakeLine)->Unit(benchmark::kMillisecond);
 
 void BM_F111Derivative(benchmark::State& state) {
-  Case c = LoadCase(kRoot + "/cases/f111_flywheel_modulated.json");
-  Model model = Link(c);
-  UseEvaluation(model, state);
-  std::vector<double> x(model.num_states()), xdot(model.num_states());
-  model.InitialState(x.data());
-  model.ResetModes(0.0);
-  for (auto _ : state) {
-    model.Evaluate(0.0, x.data(), xdot.data());
-    benchmark::DoNotOptimize(xdot.data());
-  }
-  state.counters["blocks"] = static_cast<double>(model.blocks().size());
-  state.counters["states"] = model.num_states();
+  DerivativeOfCase(state, "/cases/f111_flywheel_modulated.json", 0.0);
 }
 BENCHMARK(BM_F111Derivative)->ArgName("native")->Arg(0)->Arg(1);
 
