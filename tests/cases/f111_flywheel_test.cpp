@@ -104,3 +104,23 @@ TEST_CASE("F-111 flywheel stop converges: ten times tighter tolerance moves it l
   INFO("distance " << base.m.at("DIST") << " ft at rtol 1e-6, " << tight.m.at("DIST") << " ft at 1e-7");
   CHECK(std::abs(tight.m.at("DIST") - base.m.at("DIST")) < 1e-3 * base.m.at("DIST"));
 }
+
+// The sensor gives nothing below 150 rpm (sensor_wheel_speed FCUT); at its calibration radius
+// of 22.3 in that is a ground speed of 150*2*pi/60*22.3 = 350.3 in/s. Once the airplane itself
+// is slower, a wheel that reads nothing is not a skid: the antiskid must be off (domain notes
+// §2.5) and command no release. With the modulated controller's former 15 kt (304 in/s)
+// threshold, below the cut-off, the locked-wheel protection released fully at 28 ft/s.
+TEST_CASE("F-111 flywheel, modulated: no release is commanded for the sensor's vanished signal below its cut-off", "[f111]") {
+  const double cut_off = 150 * 2 * 3.14159265358979 / 60 * 22.3;  // in/s
+  Stop dry = RunF111("modulated", 1);
+  const std::vector<double> vf = Column(dry.result, "VF"), iv = Column(dry.result, "IV");
+  int slow = 0, released = 0;
+  for (std::size_t i = 0; i < vf.size(); ++i) {
+    if (vf[i] >= cut_off) continue;
+    ++slow;
+    if (iv[i] > 0.0) ++released;
+  }
+  INFO(released << " of " << slow << " samples below the cut-off speed have a release current");
+  CHECK(slow > 100);  // the stop runs on well below the cut-off, from 17.3 kt to 0.6 kt
+  CHECK(released == 0);
+}
