@@ -181,23 +181,33 @@ int CopySparse(SUNMatrix a, SUNMatrix b) {
   return SUNMAT_SUCCESS;
 }
 
-// A = c*A + I, in place when every diagonal entry is in the structure.
+// A = c*A + I, in place when every diagonal entry is in the structure (checked first, so
+// that SUNDIALS' own operation, which grows the structure, gets the matrix untouched).
 int ScaleAddIdentitySparse(sunrealtype c, SUNMatrix a) {
   if (SM_SPARSETYPE_S(a) != CSC_MAT || SM_ROWS_S(a) != SM_COLUMNS_S(a)) return sundials_scale_add_identity(c, a);
   const sunindextype n = SM_NP_S(a);
   const sunindextype* start = SM_INDEXPTRS_S(a);
   const sunindextype* row = SM_INDEXVALS_S(a);
   sunrealtype* value = SM_DATA_S(a);
-  std::vector<sunindextype> diagonal(static_cast<std::size_t>(n));
-  for (sunindextype j = 0; j < n; ++j) {
-    sunindextype e = start[j];
-    while (e < start[j + 1] && row[e] != j) ++e;
-    if (e == start[j + 1]) return sundials_scale_add_identity(c, a);
-    diagonal[static_cast<std::size_t>(j)] = e;
-  }
-  for (sunindextype e = 0; e < start[n]; ++e) value[e] *= c;
-  for (sunindextype j = 0; j < n; ++j) value[diagonal[static_cast<std::size_t>(j)]] += 1.0;
+  for (sunindextype j = 0; j < n; ++j)
+    if (std::find(row + start[j], row + start[j + 1], j) == row + start[j + 1])
+      return sundials_scale_add_identity(c, a);
+  for (sunindextype j = 0; j < n; ++j)
+    for (sunindextype e = start[j]; e < start[j + 1]; ++e) {
+      value[e] *= c;
+      if (row[e] == j) value[e] += 1.0;
+    }
   return SUNMAT_SUCCESS;
+}
+
+SUNMatrix (*sundials_clone)(SUNMatrix) = nullptr;
+
+// CVODE keeps the Jacobian in a clone of the Newton matrix; SUNDIALS' clone of a sparse
+// matrix starts from its own operation table, so the table is set again here.
+SUNMatrix CloneSparse(SUNMatrix a) {
+  SUNMatrix b = sundials_clone(a);
+  if (b) UseCompiledSparseMatrixKernels(b);
+  return b;
 }
 
 }  // namespace
@@ -206,7 +216,9 @@ void UseCompiledSparseMatrixKernels(SUNMatrix m) {
   if (!sundials_copy) {
     sundials_copy = m->ops->copy;
     sundials_scale_add_identity = m->ops->scaleaddi;
+    sundials_clone = m->ops->clone;
   }
+  m->ops->clone = CloneSparse;
   m->ops->zero = ZeroSparse;
   m->ops->copy = CopySparse;
   m->ops->scaleaddi = ScaleAddIdentitySparse;

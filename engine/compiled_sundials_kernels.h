@@ -5,7 +5,7 @@
 // the stack, and its serial vector kernels (linear sums, weighted norms) took about half of the
 // F-111 run, its sparse matrix copy, zero and I - gamma*J another tenth (callgrind). The data
 // layouts stay SUNDIALS' own, so its solvers (and KLU) accept them; only the operation tables
-// point here. Clones inherit the tables.
+// point here. Clones inherit the tables (a sparse matrix's clone is given them again).
 #pragma once
 
 #include <sundials/sundials_matrix.h>

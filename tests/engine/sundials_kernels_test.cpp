@@ -118,6 +118,12 @@ TEST_CASE("compiled sparse kernels: copy, zero and I - gamma*J as SUNDIALS compu
     CHECK(SM_DATA_S(a)[e] == Approx(SM_DATA_S(ref)[e]).epsilon(1e-15));
   }
   SUNMatrix b = SUNMatClone(a);
+  // CVODE copies its saved Jacobian (a clone) back into the Newton matrix: the clone has the
+  // compiled operations too.
+  CHECK(b->ops->copy == a->ops->copy);
+  CHECK(b->ops->zero == a->ops->zero);
+  CHECK(b->ops->scaleaddi == a->ops->scaleaddi);
+  CHECK(b->ops->copy != ref->ops->copy);
   REQUIRE(SUNMatCopy(a, b) == SUNMAT_SUCCESS);
   for (int e = 0; e < 5; ++e) CHECK(SM_DATA_S(b)[e] == SM_DATA_S(a)[e]);
   for (int j = 0; j <= 3; ++j) CHECK(SM_INDEXPTRS_S(b)[j] == SM_INDEXPTRS_S(a)[j]);
