@@ -44,6 +44,7 @@ add_library(skidflow_engine STATIC
   engine/rk4.cpp
   engine/dopri5.cpp
   engine/cvode_stepper.cpp
+  engine/small_lu_solver.cpp
   engine/compiled_sundials_kernels.cpp
   engine/simulation.cpp
   engine/trim.cpp

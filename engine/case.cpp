@@ -4,6 +4,8 @@
 #include <cstdlib>
 #include <set>
 
+#include "engine/stepper.h"
+
 namespace skidflow {
 
 namespace {
@@ -87,7 +89,8 @@ Case ParseCase(const Json& json, const std::string& path) {
   if (const Json* p = top.Get("initial")) ReadOverrides(*p, top.At("initial"), d, c.initial);
   if (const Json* run = top.Require("run")) {
     ObjectReader r(*run, top.At("run"), d);
-    r.AllowOnly({"solver", "t_start", "t_end", "dt", "rtol", "atol", "max_step", "stop", "evaluation"});
+    r.AllowOnly({"solver", "t_start", "t_end", "dt", "rtol", "atol", "max_step", "stop", "evaluation",
+                 "linear_solver"});
     c.run.solver = r.OptionalString("solver", "dopri5");
     if (c.run.solver != "rk4" && c.run.solver != "dopri5" && c.run.solver != "cvode")
       r.Problem("solver", "expected \"rk4\", \"dopri5\" or \"cvode\", got \"" + c.run.solver + "\"");
@@ -104,6 +107,9 @@ Case ParseCase(const Json& json, const std::string& path) {
     c.run.evaluation_where = r.At("evaluation");
     if (c.run.evaluation != "interpreted" && c.run.evaluation != "native")
       r.Problem("evaluation", "expected \"interpreted\" or \"native\", got \"" + c.run.evaluation + "\"");
+    c.run.linear_solver = r.OptionalString("linear_solver", "auto");
+    if (!IsLinearSolverName(c.run.linear_solver))
+      r.Problem("linear_solver", "expected \"auto\", \"small_lu\" or \"klu\", got \"" + c.run.linear_solver + "\"");
     c.run.stop = r.OptionalString("stop");
     c.run.stop_where = r.At("stop");
   }

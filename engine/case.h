@@ -52,6 +52,8 @@ struct RunSettings {
   // (engine/native_model.h), the same numbers faster.
   std::string evaluation = "interpreted";
   Location evaluation_where;
+  // cvode's Newton matrix: "auto", "small_lu" or "klu" (engine/stepper.h).
+  std::string linear_solver = "auto";
   // Static equilibrium at the start, in stages solved one after the other: each varies the
   // initial values of its `vary` states until the derivatives of its `zero` states vanish
   // (engine/trim.h). Stages let a weakly coupled part (the wheel) be solved after the part

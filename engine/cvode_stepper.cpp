@@ -10,6 +10,7 @@
 #include <sunmatrix/sunmatrix_sparse.h>
 
 #include "engine/compiled_sundials_kernels.h"
+#include "engine/small_lu_solver.h"
 #include "engine/error.h"
 
 namespace skidflow {
@@ -148,7 +149,9 @@ void CvodeStepper::Initialize(OdeSystem& system, double t) {
     s.increments.assign(static_cast<std::size_t>(s.size), 0.0);
     s.matrix = SUNSparseMatrix(n, n, pattern->nonzeros(), CSC_MAT, s.context);
     if (s.matrix) UseCompiledSparseMatrixKernels(s.matrix);
-    s.solver = s.matrix ? SUNLinSol_KLU(s.y, s.matrix, s.context) : nullptr;
+    const bool small = settings_.linear_solver == "small_lu" ||
+                       (settings_.linear_solver == "auto" && s.size <= kSmallLuLimit);
+    if (s.matrix) s.solver = small ? NewSmallLuSolver(s.context, s.size) : SUNLinSol_KLU(s.y, s.matrix, s.context);
   } else {
     s.matrix = SUNDenseMatrix(n, n, s.context);
     s.solver = s.matrix ? SUNLinSol_Dense(s.y, s.matrix, s.context) : nullptr;

@@ -1,9 +1,9 @@
 // SUNDIALS CVODE's variable-order BDF with a Newton solver, for stiff models: the hydraulics'
 // orifices near zero pressure drop and the stiff friction regions make explicit steps tiny.
 // Where the system gives its Jacobian pattern (a linked model does, engine/jacobian_pattern.h)
-// the Jacobian is a sparse matrix formed by one difference quotient per column group and
-// factored by KLU (SuiteSparse); otherwise it is dense, by CVODE's own difference quotients and
-// dense LU. Steps one internal CVODE step at a time so that the simulation can switch modes,
+// the Jacobian is a sparse matrix formed by one difference quotient per column group, and the
+// Newton matrix is factored by engine/small_lu_solver.h up to kSmallLuLimit states, by KLU
+// (SuiteSparse) above; otherwise it is dense, by CVODE's own difference quotients and dense LU. Steps one internal CVODE step at a time so that the simulation can switch modes,
 // record and test the stop condition between steps.
 #pragma once
 
@@ -13,6 +13,10 @@
 #include "engine/stepper.h"
 
 namespace skidflow {
+
+// Up to this many states "auto" factors the Newton matrix with engine/small_lu_solver.h.
+// Basis: tools/bench (the LinearSolver benchmarks).
+constexpr int kSmallLuLimit = 100;
 
 class CvodeStepper : public Stepper {
  public:

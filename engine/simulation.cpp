@@ -3,13 +3,19 @@
 #include "engine/native_model.h"
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 
 #include "engine/error.h"
 #include "engine/trim.h"
 
 namespace skidflow {
+
+namespace {
+constexpr std::uint64_t kExponentBits = 0x7ff0000000000000ULL;  // IEEE 754 binary64
+}  // namespace
 
 class Simulation::System : public OdeSystem {
  public:
@@ -135,14 +141,19 @@ void Simulation::Record(double t, const double* y, Recording& recording) const {
 }
 
 void Simulation::Check(double t, const double* x, const double* f) {
-  // v - v is 0 for a finite v and NaN otherwise, and NaN survives the sum: one pass that the
-  // compiler vectorizes, with no branch per value.
+  // A value is non-finite when its exponent bits are all ones. Or-ing the tests is one pass
+  // that the compiler vectorizes, with no branch per value and no chain of dependent
+  // floating-point additions.
+  auto non_finite = [](const double* v, int count) {
+    std::uint64_t any = 0;
+    for (int i = 0; i < count; ++i) {
+      const auto bits = std::bit_cast<std::uint64_t>(v[i]);
+      any |= static_cast<std::uint64_t>((bits & kExponentBits) == kExponentBits);
+    }
+    return any != 0;
+  };
   const int n = model_.num_states();
-  double probe = 0.0;
-  for (int i = 0; i < n; ++i) probe += (x[i] - x[i]) + (f[i] - f[i]);
-  const double* y = model_.y();
-  for (int i = 0; i < model_.num_signals(); ++i) probe += y[i] - y[i];
-  if (probe == 0.0) return;
+  if (!non_finite(x, n) && !non_finite(f, n) && !non_finite(model_.y(), model_.num_signals())) return;
   std::string why = model_.DiagnoseNonFinite(t, x);
   throw SimulationError(t, why.empty() ? "a value became non-finite" : why);
 }
@@ -181,7 +192,7 @@ RunResult Simulation::Run() {
   }
   const int n = model_.num_states();
   System system(model_);
-  StepperSettings settings{run_.solver, run_.dt, run_.rtol, run_.atol, run_.max_step};
+  StepperSettings settings{run_.solver, run_.dt, run_.rtol, run_.atol, run_.max_step, run_.linear_solver};
   std::unique_ptr<Stepper> stepper = MakeStepper(settings, n);
 
   double t = run_.t_start;
@@ -220,14 +231,21 @@ RunResult Simulation::Run() {
     Check(t, x.data(), f.data());
     x1_ = x;
     f1_ = f;
-    std::copy(model_.y(), model_.y() + model_.num_signals(), y1.begin());
+    // The signals at the step's end are kept aside only when an evaluation inside the step
+    // (the stop's bisection, a recorded instant) is about to overwrite them.
+    bool kept = false;
+    auto keep_step_end = [&] {
+      if (!kept) std::copy(model_.y(), model_.y() + model_.num_signals(), y1.begin());
+      kept = true;
+    };
     double t_end_of_step = t;
-    bool stopping = StopHolds(y1.data());
+    bool stopping = StopHolds(model_.y());
     if (stopping) {
       // Bisect on the interpolant for the first instant the condition holds.
       double lo = t0, hi = t;
       for (int k = 0; k < 60 && hi - lo > 1e-12 * std::max(1.0, std::abs(hi)); ++k) {
         double mid = 0.5 * (lo + hi);
+        keep_step_end();
         Interpolate(mid, t0, t, scratch_x_.data());
         model_.Evaluate(mid, scratch_x_.data(), scratch_f_.data());
         ++result.output_evaluations;
@@ -240,6 +258,7 @@ RunResult Simulation::Run() {
     while (interval > 0.0) {
       double tr = run_.t_start + static_cast<double>(next_record) * interval;
       if (tr >= t_end_of_step - 1e-9 * interval) break;  // at the step's end: recorded below
+      keep_step_end();
       Interpolate(tr, t0, t, scratch_x_.data());
       model_.Evaluate(tr, scratch_x_.data(), scratch_f_.data());
       ++result.output_evaluations;
@@ -258,7 +277,7 @@ RunResult Simulation::Run() {
     }
     // Modes switch before the step's end is recorded, so a recorded instant shows the values
     // that hold from it on (a step source shows its new value at its switching time).
-    std::copy(y1.begin(), y1.end(), model_.mutable_y());
+    if (kept) std::copy(y1.begin(), y1.end(), model_.mutable_y());
     if (model_.UpdateModes(t, x.data())) {
       ++result.mode_changes;
       model_.Evaluate(t, x.data(), f.data());

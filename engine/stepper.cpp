@@ -8,7 +8,11 @@
 
 namespace skidflow {
 
+bool IsLinearSolverName(const std::string& name) { return name == "auto" || name == "small_lu" || name == "klu"; }
+
 std::unique_ptr<Stepper> MakeStepper(const StepperSettings& settings, int size) {
+  if (!IsLinearSolverName(settings.linear_solver))
+    throw std::invalid_argument("unknown linear solver '" + settings.linear_solver + "' (known: auto, small_lu, klu)");
   if (settings.solver == "rk4") {
     if (!(settings.dt > 0.0)) throw std::invalid_argument("the rk4 solver needs a positive step dt");
     return std::make_unique<Rk4Stepper>(settings.dt, size);

@@ -56,9 +56,15 @@ struct StepperSettings {
   double dt = 0.0;       // rk4: the step; dopri5: the first step (0: automatic)
   double rtol = 1e-6, atol = 1e-9;
   double max_step = 0.0;  // 0: unlimited
+  // cvode with a sparse Jacobian, the Newton matrix's factorization: "small_lu"
+  // (engine/small_lu_solver.h), "klu" (SuiteSparse) or "auto" (small_lu up to kSmallLuLimit
+  // states, engine/cvode_stepper.h).
+  std::string linear_solver = "auto";
 };
 
-// Throws std::invalid_argument for an unknown solver name.
+bool IsLinearSolverName(const std::string& name);  // "auto", "small_lu" or "klu"
+
+// Throws std::invalid_argument for an unknown solver or linear solver name.
 std::unique_ptr<Stepper> MakeStepper(const StepperSettings& settings, int size);
 
 }  // namespace skidflow

@@ -20,6 +20,7 @@ add_executable(skidflow_tests
   engine/native_test.cpp
   engine/jacobian_pattern_test.cpp
   engine/sundials_kernels_test.cpp
+  engine/small_lu_test.cpp
   diagrams/brake_test.cpp
   diagrams/hydraulics_test.cpp
   diagrams/flywheel_test.cpp

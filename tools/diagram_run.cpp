@@ -7,6 +7,7 @@
 #include "engine/linker.h"
 #include "engine/output_files.h"
 #include "engine/simulation.h"
+#include "engine/stepper.h"
 #include "engine/summary.h"
 
 using namespace skidflow;
@@ -17,7 +18,7 @@ int main(int argc, char** argv) {
       "time or the stop condition, writes the recorded signals as CSV and prints a summary.\n"
       "Exit status 0 on success; on any error, a message on stderr, exit status 1 (2 for bad "
       "command-line use), and no output file is left half-written."};
-  std::string case_path, out_path, summary_path, solver, evaluation;
+  std::string case_path, out_path, summary_path, solver, evaluation, linear_solver;
   std::vector<std::string> sets;
   double dt = 0.0, t_end = 0.0, interval = -1.0, rtol = 0.0, atol = 0.0, max_step = -1.0;
   app.add_option("case", case_path, "the case JSON file")->required();
@@ -34,6 +35,9 @@ int main(int argc, char** argv) {
                  "by the system's C++ compiler, cached; the same numbers, faster)");
   app.add_option("--rtol", rtol, "override the relative tolerance (dopri5, cvode)");
   app.add_option("--atol", atol, "override the absolute tolerance, internal units (dopri5, cvode)");
+  app.add_option("--linear-solver", linear_solver,
+                 "override the case's factorization of cvode's Newton matrix: auto, small_lu "
+                 "(this project's, for small sparse systems) or klu (SuiteSparse)");
   app.add_option("--max-step", max_step, "override the largest step, s (0: unlimited)");
   app.add_option("--interval", interval, "override the recording interval, s (0: every step)");
   try {
@@ -53,6 +57,12 @@ int main(int argc, char** argv) {
         throw InputError({Problem{Location{"--evaluation", "", "", ""},
                                   "expected interpreted or native, got " + evaluation}});
       c.run.evaluation = evaluation;
+    }
+    if (!linear_solver.empty()) {
+      if (!IsLinearSolverName(linear_solver))
+        throw InputError({Problem{Location{"--linear-solver", "", "", ""},
+                                  "expected auto, small_lu or klu, got " + linear_solver}});
+      c.run.linear_solver = linear_solver;
     }
     if (dt < 0.0 || t_end < 0.0 || rtol < 0.0 || atol < 0.0)
       throw InputError({Problem{Location{"command line", "", "", ""},

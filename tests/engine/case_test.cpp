@@ -107,3 +107,18 @@ TEST_CASE("an unbound second instance gives two producers", "[case][bad-input]")
     "run": {"t_end": 1}})";
   CHECK_THROWS_WITH(RunCase(text), Contains("signal 'W' has two producers"));
 }
+
+TEST_CASE("a case's linear solver must be auto, small_lu or klu", "[case][bad-input]") {
+  std::string text = R"({"name": "x", "modules": [{"instance": "b", "diagram": ")" +
+                     SourcePath("diagrams/brake.json") +
+                     R"("}], "run": {"t_end": 1, "solver": "cvode", "linear_solver": "lapack"}})";
+  std::string path = WriteTemp("bad_linear_solver.json", text);
+  try {
+    LoadCase(path);
+    FAIL("expected an error");
+  } catch (const InputError& e) {
+    std::string what = e.what();
+    CHECK_THAT(what, Catch::Contains("/run/linear_solver"));
+    CHECK_THAT(what, Catch::Contains("expected \"auto\", \"small_lu\" or \"klu\", got \"lapack\""));
+  }
+}

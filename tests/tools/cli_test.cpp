@@ -36,7 +36,8 @@ TEST_CASE("diagram_run --help documents the options", "[cli]") {
   CHECK(r.status == 0);
   CHECK_THAT(r.out, Contains("--set") && Contains("--out") && Contains("--summary") && Contains("--solver") &&
                         Contains("--dt") && Contains("--t-end") && Contains("--evaluation") &&
-                        Contains("--rtol") && Contains("--atol") && Contains("--max-step"));
+                        Contains("--rtol") && Contains("--atol") && Contains("--max-step") &&
+                        Contains("--linear-solver"));
 }
 
 TEST_CASE("diagram_run fails cleanly and leaves no half-written output", "[cli][bad-input]") {
@@ -56,6 +57,9 @@ TEST_CASE("diagram_run fails cleanly and leaves no half-written output", "[cli][
   CommandResult bad_evaluation = RunCommand(kRun + " " + kExample + " --evaluation compiled");
   CHECK(bad_evaluation.status == 1);
   CHECK_THAT(bad_evaluation.err, Contains("--evaluation") && Contains("expected interpreted or native, got compiled"));
+  CommandResult bad_linear_solver = RunCommand(kRun + " " + kExample + " --linear-solver lapack");
+  CHECK(bad_linear_solver.status == 1);
+  CHECK_THAT(bad_linear_solver.err, Contains("--linear-solver") && Contains("expected auto, small_lu or klu, got lapack"));
   CommandResult bad_tolerance = RunCommand(kRun + " " + kExample + " --rtol -1");
   CHECK(bad_tolerance.status == 1);
   CHECK_THAT(bad_tolerance.err, Contains("--rtol"));
@@ -88,6 +92,22 @@ TEST_CASE("diagram_run --evaluation native gives the interpreted run's numbers",
   CHECK(jb.at("evaluation").get<std::string>().rfind("native", 0) == 0);
   CHECK(ja.at("steps") == jb.at("steps"));
   CHECK(ja.at("final_values") == jb.at("final_values"));
+}
+
+TEST_CASE("diagram_run --linear-solver: KLU and the small LU give the same stop", "[cli][lu]") {
+  // Both factor the same Newton matrices exactly but for rounding, so the runs may part by
+  // rounding only: final values agree far inside the case's tolerance (rtol 1e-6).
+  std::string a = WriteTemp("small_lu.json", ""), b = WriteTemp("klu.json", "");
+  const std::string c = SourcePath("cases/hydraulics_step.json");
+  REQUIRE(RunCommand(kRun + " " + c + " --linear-solver small_lu --summary " + a).status == 0);
+  REQUIRE(RunCommand(kRun + " " + c + " --linear-solver klu --summary " + b).status == 0);
+  std::ifstream sa(a), sb(b);
+  skidflow::Json ja = skidflow::Json::parse(sa), jb = skidflow::Json::parse(sb);
+  for (const auto& [name, value] : ja.at("final_values").items()) {
+    INFO(name);
+    const double x = value.at("value").get<double>(), y = jb.at("final_values").at(name).at("value").get<double>();
+    CHECK(std::abs(x - y) <= 1e-6 * std::max(1.0, std::abs(y)));
+  }
 }
 
 TEST_CASE("diagram_dot draws a case in the flow-diagram style", "[cli]") {
