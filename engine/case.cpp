@@ -90,7 +90,7 @@ Case ParseCase(const Json& json, const std::string& path) {
   if (const Json* run = top.Require("run")) {
     ObjectReader r(*run, top.At("run"), d);
     r.AllowOnly({"solver", "t_start", "t_end", "dt", "rtol", "atol", "max_step", "stop", "evaluation",
-                 "linear_solver"});
+                 "linear_solver", "rtol_relative_to"});
     c.run.solver = r.OptionalString("solver", "dopri5");
     if (c.run.solver != "rk4" && c.run.solver != "dopri5" && c.run.solver != "cvode")
       r.Problem("solver", "expected \"rk4\", \"dopri5\" or \"cvode\", got \"" + c.run.solver + "\"");
@@ -110,6 +110,9 @@ Case ParseCase(const Json& json, const std::string& path) {
     c.run.linear_solver = r.OptionalString("linear_solver", "auto");
     if (!IsLinearSolverName(c.run.linear_solver))
       r.Problem("linear_solver", "expected \"auto\", \"small_lu\" or \"klu\", got \"" + c.run.linear_solver + "\"");
+    c.run.rtol_relative_to = r.OptionalString("rtol_relative_to", "largest");
+    if (!IsRtolReferenceName(c.run.rtol_relative_to))
+      r.Problem("rtol_relative_to", "expected \"largest\" or \"current\", got \"" + c.run.rtol_relative_to + "\"");
     c.run.stop = r.OptionalString("stop");
     c.run.stop_where = r.At("stop");
   }

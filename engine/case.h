@@ -54,6 +54,8 @@ struct RunSettings {
   Location evaluation_where;
   // cvode's Newton matrix: "auto", "small_lu" or "klu" (engine/stepper.h).
   std::string linear_solver = "auto";
+  // cvode: rtol relative to each state's "largest" magnitude so far or its "current" one.
+  std::string rtol_relative_to = "largest";
   // Static equilibrium at the start, in stages solved one after the other: each varies the
   // initial values of its `vary` states until the derivatives of its `zero` states vanish
   // (engine/trim.h). Stages let a weakly coupled part (the wheel) be solved after the part

@@ -1,5 +1,6 @@
 #include "engine/cvode_stepper.h"
 
+#include <algorithm>
 #include <cfloat>
 #include <cmath>
 #include <cvode/cvode.h>
@@ -29,6 +30,9 @@ struct CvodeStepper::Impl {
   std::vector<double> increments;            // of the difference quotients, per column
   long jacobian_evaluations = 0;             // derivative evaluations made for Jacobians
   long root_evaluations = 0;                 // and for the switching functions
+  // rtol relative to the largest magnitudes: |x_i| so far, over accepted steps (else empty).
+  std::vector<double> largest;
+  double rtol = 0.0, atol = 0.0;
 };
 
 namespace {
@@ -111,6 +115,16 @@ int SparseJacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix jacobian, v
   return Guarded(s, [&] { FillJacobian(s, t, y, fy, jacobian, weights, perturbed, perturbed_f); });
 }
 
+// CVODE's error weights, 1/(rtol*max(|x_i|, largest |x_i| so far) + atol): see the header.
+int LargestMagnitudeWeights(N_Vector y, N_Vector weights, void* user_data) {
+  auto* s = static_cast<CvodeStepper::Impl*>(user_data);
+  const double* yv = N_VGetArrayPointer(y);
+  double* w = N_VGetArrayPointer(weights);
+  for (std::size_t i = 0; i < s->largest.size(); ++i)
+    w[i] = 1.0 / (s->rtol * std::max(std::abs(yv[i]), s->largest[i]) + s->atol);
+  return 0;
+}
+
 long Counter(void* memory, int (*get)(void*, long*)) {
   long value = 0;
   get(memory, &value);
@@ -141,7 +155,16 @@ void CvodeStepper::Initialize(OdeSystem& system, double t) {
   Impl& s = *impl_;
   if (CVodeInit(s.memory, Rhs, t, s.y) != CV_SUCCESS) throw SimulationError(t, "cvode: cannot initialize the solver");
   CVodeSetUserData(s.memory, &s);
-  CVodeSStolerances(s.memory, settings_.rtol, settings_.atol);
+  s.rtol = settings_.rtol;
+  s.atol = settings_.atol;
+  if (settings_.rtol_relative_to == "largest") {
+    const double* y = N_VGetArrayPointer(s.y);
+    s.largest.resize(static_cast<std::size_t>(s.size));
+    for (std::size_t i = 0; i < s.largest.size(); ++i) s.largest[i] = std::abs(y[i]);
+    CVodeWFtolerances(s.memory, LargestMagnitudeWeights);
+  } else {
+    CVodeSStolerances(s.memory, settings_.rtol, settings_.atol);
+  }
   const JacobianPattern* pattern = system.pattern();
   const sunindextype n = s.size > 0 ? s.size : 1;
   if (pattern && pattern->size == s.size && s.size > 0) {
@@ -222,6 +245,7 @@ void CvodeStepper::Step(OdeSystem& system, double& t, std::vector<double>& x, st
   // Landing on the limit: CVODE may stop a rounding short of it.
   t = std::abs(t_limit - t_reached) <= 1e-12 * std::max(1.0, std::abs(t_limit)) ? t_limit : t_reached;
   for (std::size_t i = 0; i < n; ++i) x[i] = y[i];
+  for (std::size_t i = 0; i < s.largest.size(); ++i) s.largest[i] = std::max(s.largest[i], std::abs(y[i]));
   // The derivative at the new point, which also leaves the model's signals there.
   system.Derivative(t, x.data(), f.data());
   ++extra_evaluations_;

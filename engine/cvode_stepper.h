@@ -3,8 +3,20 @@
 // Where the system gives its Jacobian pattern (a linked model does, engine/jacobian_pattern.h)
 // the Jacobian is a sparse matrix formed by one difference quotient per column group, and the
 // Newton matrix is factored by engine/small_lu_solver.h up to kSmallLuLimit states, by KLU
-// (SuiteSparse) above; otherwise it is dense, by CVODE's own difference quotients and dense LU. Steps one internal CVODE step at a time so that the simulation can switch modes,
-// record and test the stop condition between steps.
+// (SuiteSparse) above; otherwise it is dense, by CVODE's own difference quotients and dense LU.
+//
+// Error weights. By default rtol is relative, per state, to the largest magnitude the state
+// has had so far: weight 1/(rtol*max(|x_i|, largest |x_i|) + atol), as Gear's DIFSUB scaled
+// its error test by YMAX, the largest |y_i| seen (Gear, "Numerical Initial Value Problems in
+// Ordinary Differential Equations", 1971, from memory). SUNDIALS' own weights, relative to
+// |x_i| now, make a state that has come to rest (the valve spool's velocity, the line's flow
+// at steady brake pressure) be followed to atol in internal units, and the step then
+// resolves the solver's own noise on it: in the F-111 default stop the spool velocity X2D,
+// swinging by 2.5e-6 in/s after peaks of 1.2 in/s, set the step through the steady part of
+// the stop. "current" keeps SUNDIALS' weights.
+//
+// Steps one internal CVODE step at a time so that the simulation can switch modes, record and
+// test the stop condition between steps.
 #pragma once
 
 #include <exception>

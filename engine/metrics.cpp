@@ -253,10 +253,22 @@ double DominantFrequency(const std::vector<double>& t, const std::vector<double>
     if (p > best_p) { best_p = p; best_f = f; }
   }
   auto power = [&](double f) { return Periodogram(t, r, 2 * std::numbers::pi * f); };
+  // Golden-section search: each step keeps one inner point and its power, so one new
+  // evaluation a step; 40 steps narrow the two bins to 2*0.618^40 = 9e-9 of a bin.
+  constexpr double kInverseGolden = 0.6180339887498949;
   double a = std::max(f_lo, best_f - bin), b = std::min(f_hi, best_f + bin);
+  double m1 = b - kInverseGolden * (b - a), m2 = a + kInverseGolden * (b - a);
+  double p1 = power(m1), p2 = power(m2);
   for (int k = 0; k < 40; ++k) {
-    double m1 = b - (b - a) / 1.618033988749895, m2 = a + (b - a) / 1.618033988749895;
-    if (power(m1) > power(m2)) b = m2; else a = m1;
+    if (p1 > p2) {
+      b = m2;
+      m2 = m1, p2 = p1;
+      m1 = b - kInverseGolden * (b - a), p1 = power(m1);
+    } else {
+      a = m1;
+      m1 = m2, p1 = p2;
+      m2 = a + kInverseGolden * (b - a), p2 = power(m2);
+    }
   }
   return 0.5 * (a + b);
 }

@@ -14,7 +14,8 @@
 namespace skidflow {
 
 namespace {
-constexpr std::uint64_t kExponentBits = 0x7ff0000000000000ULL;  // IEEE 754 binary64
+// IEEE 754 binary64: the exponent field, its lowest bit, the bit above it.
+constexpr std::uint64_t kExponentBits = 0x7ff0000000000000ULL, kExponentOne = 1ULL << 52, kTopBit = 1ULL << 63;
 }  // namespace
 
 class Simulation::System : public OdeSystem {
@@ -141,16 +142,14 @@ void Simulation::Record(double t, const double* y, Recording& recording) const {
 }
 
 void Simulation::Check(double t, const double* x, const double* f) {
-  // A value is non-finite when its exponent bits are all ones. Or-ing the tests is one pass
-  // that the compiler vectorizes, with no branch per value and no chain of dependent
-  // floating-point additions.
+  // A value is non-finite when its 11 exponent bits are all ones: adding one to the exponent
+  // field then carries into the top bit, which no finite value reaches. And, add and or on
+  // integers: one pass the compiler vectorizes, with no branch per value.
   auto non_finite = [](const double* v, int count) {
-    std::uint64_t any = 0;
-    for (int i = 0; i < count; ++i) {
-      const auto bits = std::bit_cast<std::uint64_t>(v[i]);
-      any |= static_cast<std::uint64_t>((bits & kExponentBits) == kExponentBits);
-    }
-    return any != 0;
+    std::uint64_t carried = 0;
+    for (int i = 0; i < count; ++i)
+      carried |= (std::bit_cast<std::uint64_t>(v[i]) & kExponentBits) + kExponentOne;
+    return (carried & kTopBit) != 0;
   };
   const int n = model_.num_states();
   if (!non_finite(x, n) && !non_finite(f, n) && !non_finite(model_.y(), model_.num_signals())) return;
@@ -192,7 +191,8 @@ RunResult Simulation::Run() {
   }
   const int n = model_.num_states();
   System system(model_);
-  StepperSettings settings{run_.solver, run_.dt, run_.rtol, run_.atol, run_.max_step, run_.linear_solver};
+  StepperSettings settings{run_.solver, run_.dt, run_.rtol, run_.atol, run_.max_step, run_.linear_solver,
+                            run_.rtol_relative_to};
   std::unique_ptr<Stepper> stepper = MakeStepper(settings, n);
 
   double t = run_.t_start;

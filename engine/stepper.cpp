@@ -10,7 +10,11 @@ namespace skidflow {
 
 bool IsLinearSolverName(const std::string& name) { return name == "auto" || name == "small_lu" || name == "klu"; }
 
+bool IsRtolReferenceName(const std::string& name) { return name == "largest" || name == "current"; }
+
 std::unique_ptr<Stepper> MakeStepper(const StepperSettings& settings, int size) {
+  if (!IsRtolReferenceName(settings.rtol_relative_to))
+    throw std::invalid_argument("unknown rtol reference '" + settings.rtol_relative_to + "' (known: largest, current)");
   if (!IsLinearSolverName(settings.linear_solver))
     throw std::invalid_argument("unknown linear solver '" + settings.linear_solver + "' (known: auto, small_lu, klu)");
   if (settings.solver == "rk4") {

@@ -60,9 +60,13 @@ struct StepperSettings {
   // (engine/small_lu_solver.h), "klu" (SuiteSparse) or "auto" (small_lu up to kSmallLuLimit
   // states, engine/cvode_stepper.h).
   std::string linear_solver = "auto";
+  // cvode: what rtol is relative to, per state: "largest" (the largest |x_i| so far) or
+  // "current" (|x_i| now, SUNDIALS' own weights). See engine/cvode_stepper.h.
+  std::string rtol_relative_to = "largest";
 };
 
 bool IsLinearSolverName(const std::string& name);  // "auto", "small_lu" or "klu"
+bool IsRtolReferenceName(const std::string& name);  // "largest" or "current"
 
 // Throws std::invalid_argument for an unknown solver or linear solver name.
 std::unique_ptr<Stepper> MakeStepper(const StepperSettings& settings, int size);

@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
       "time or the stop condition, writes the recorded signals as CSV and prints a summary.\n"
       "Exit status 0 on success; on any error, a message on stderr, exit status 1 (2 for bad "
       "command-line use), and no output file is left half-written."};
-  std::string case_path, out_path, summary_path, solver, evaluation, linear_solver;
+  std::string case_path, out_path, summary_path, solver, evaluation, linear_solver, rtol_relative_to;
   std::vector<std::string> sets;
   double dt = 0.0, t_end = 0.0, interval = -1.0, rtol = 0.0, atol = 0.0, max_step = -1.0;
   app.add_option("case", case_path, "the case JSON file")->required();
@@ -38,6 +38,9 @@ int main(int argc, char** argv) {
   app.add_option("--linear-solver", linear_solver,
                  "override the case's factorization of cvode's Newton matrix: auto, small_lu "
                  "(this project's, for small sparse systems) or klu (SuiteSparse)");
+  app.add_option("--rtol-relative-to", rtol_relative_to,
+                 "override what cvode's rtol is relative to, per state: largest (its largest magnitude "
+                 "so far) or current (its magnitude now)");
   app.add_option("--max-step", max_step, "override the largest step, s (0: unlimited)");
   app.add_option("--interval", interval, "override the recording interval, s (0: every step)");
   try {
@@ -63,6 +66,12 @@ int main(int argc, char** argv) {
         throw InputError({Problem{Location{"--linear-solver", "", "", ""},
                                   "expected auto, small_lu or klu, got " + linear_solver}});
       c.run.linear_solver = linear_solver;
+    }
+    if (!rtol_relative_to.empty()) {
+      if (!IsRtolReferenceName(rtol_relative_to))
+        throw InputError({Problem{Location{"--rtol-relative-to", "", "", ""},
+                                  "expected largest or current, got " + rtol_relative_to}});
+      c.run.rtol_relative_to = rtol_relative_to;
     }
     if (dt < 0.0 || t_end < 0.0 || rtol < 0.0 || atol < 0.0)
       throw InputError({Problem{Location{"command line", "", "", ""},

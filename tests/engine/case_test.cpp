@@ -108,17 +108,19 @@ TEST_CASE("an unbound second instance gives two producers", "[case][bad-input]")
   CHECK_THROWS_WITH(RunCase(text), Contains("signal 'W' has two producers"));
 }
 
-TEST_CASE("a case's linear solver must be auto, small_lu or klu", "[case][bad-input]") {
+TEST_CASE("a case's cvode options: linear solver auto, small_lu or klu; rtol relative to largest or current", "[case][bad-input]") {
   std::string text = R"({"name": "x", "modules": [{"instance": "b", "diagram": ")" +
                      SourcePath("diagrams/brake.json") +
-                     R"("}], "run": {"t_end": 1, "solver": "cvode", "linear_solver": "lapack"}})";
-  std::string path = WriteTemp("bad_linear_solver.json", text);
+                     R"("}], "run": {"t_end": 1, "solver": "cvode", "linear_solver": "lapack", "rtol_relative_to": "peak"}})";
+  std::string path = WriteTemp("bad_cvode_options.json", text);
   try {
     LoadCase(path);
     FAIL("expected an error");
   } catch (const InputError& e) {
-    std::string what = e.what();
+    std::string what = e.what();  // both problems, each at its pointer
     CHECK_THAT(what, Catch::Contains("/run/linear_solver"));
     CHECK_THAT(what, Catch::Contains("expected \"auto\", \"small_lu\" or \"klu\", got \"lapack\""));
+    CHECK_THAT(what, Catch::Contains("/run/rtol_relative_to"));
+    CHECK_THAT(what, Catch::Contains("expected \"largest\" or \"current\", got \"peak\""));
   }
 }

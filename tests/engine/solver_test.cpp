@@ -162,3 +162,35 @@ TEST_CASE("on a stiff system the BDF solver is not held to the explicit stabilit
   // Y = (cos T + 1e-5 sin T)/(1 + 1e-10) after the transient: 1e-5 of cos(2) + ...
   CHECK_THAT(FinalValue(bdf_run, "Y"), WithinAbs(std::cos(2.0) + 1e-5 * std::sin(2.0), 1e-5));
 }
+
+TEST_CASE("BDF error weights relative to each state's largest magnitude: a decayed oscillation is not followed into the noise", "[solver]") {
+  // The oscillator decays as exp(-zeta*w*t) = exp(-t): from 1 in to 1e-13 in by 30 s. Weights
+  // relative to |x| now (SUNDIALS') keep the step resolving its cycles (1.6 Hz) until the
+  // amplitude falls to atol = 1e-12, at about 28 s; weights relative to the largest |x| so far
+  // (1 in) stop once it falls below rtol*1 in = 1e-6 in, at about 14 s, and the step then
+  // grows. Both keep the error within the sum of local errors of rtol times the largest
+  // magnitude.
+  auto run_with = [](const std::string& reference) {
+    RunSettings run;
+    run.solver = "cvode";
+    run.rtol = 1e-6;
+    run.atol = 1e-12;
+    run.t_end = 30.0;
+    run.rtol_relative_to = reference;
+    RecordSettings record;
+    record.signals = {"X"};
+    record.interval = 0.01;
+    return RunDiagramText(kOscillator, run, record);
+  };
+  RunResult largest = run_with("largest"), current = run_with("current");
+  for (const RunResult* r : {&largest, &current}) {
+    std::vector<double> x = Column(*r, "X"), t = Column(*r, "t");
+    double worst = 0.0;
+    for (std::size_t i = 0; i < x.size(); ++i) worst = std::max(worst, std::abs(x[i] - OscillatorExact(t[i])));
+    INFO("worst error " << worst << " over " << r->stats.steps << " steps");
+    CHECK(worst < static_cast<double>(r->stats.steps) * 1e-6);
+  }
+  // Cycles resolved for about half the time (14 s of 28 s): at most about half the steps.
+  INFO("steps: largest " << largest.stats.steps << ", current " << current.stats.steps);
+  CHECK(largest.stats.steps < 0.6 * static_cast<double>(current.stats.steps));
+}

@@ -37,7 +37,7 @@ TEST_CASE("diagram_run --help documents the options", "[cli]") {
   CHECK_THAT(r.out, Contains("--set") && Contains("--out") && Contains("--summary") && Contains("--solver") &&
                         Contains("--dt") && Contains("--t-end") && Contains("--evaluation") &&
                         Contains("--rtol") && Contains("--atol") && Contains("--max-step") &&
-                        Contains("--linear-solver"));
+                        Contains("--linear-solver") && Contains("--rtol-relative-to"));
 }
 
 TEST_CASE("diagram_run fails cleanly and leaves no half-written output", "[cli][bad-input]") {
@@ -60,6 +60,9 @@ TEST_CASE("diagram_run fails cleanly and leaves no half-written output", "[cli][
   CommandResult bad_linear_solver = RunCommand(kRun + " " + kExample + " --linear-solver lapack");
   CHECK(bad_linear_solver.status == 1);
   CHECK_THAT(bad_linear_solver.err, Contains("--linear-solver") && Contains("expected auto, small_lu or klu, got lapack"));
+  CommandResult bad_reference = RunCommand(kRun + " " + kExample + " --rtol-relative-to peak");
+  CHECK(bad_reference.status == 1);
+  CHECK_THAT(bad_reference.err, Contains("--rtol-relative-to") && Contains("expected largest or current, got peak"));
   CommandResult bad_tolerance = RunCommand(kRun + " " + kExample + " --rtol -1");
   CHECK(bad_tolerance.status == 1);
   CHECK_THAT(bad_tolerance.err, Contains("--rtol"));
