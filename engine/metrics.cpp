@@ -72,6 +72,8 @@ struct Metrics::Item {
   Dimension dimension;  // of the result
   bool is_time = false;  // the signal is the time "t"
   bool accumulates = true;  // updated every step (not an expr or a dominant frequency)
+  // A final value without a while condition: evaluated once, at the end, not every step.
+  bool final_only = false;
   ExpressionProgram value;  // the signal, or an expression of signals
   int column = -1;      // column in the recording, for dominant_frequency
   bool has_when = false;
@@ -95,6 +97,7 @@ Metrics::Metrics(const Model& model, const std::vector<MetricSpec>& specs, const
     auto item = std::make_unique<Item>();
     item->spec = s;
     item->accumulates = s.take != "expr" && s.take != "dominant_frequency";
+    item->final_only = s.take == "final" && s.when.empty();
     try {
       item->unit = ParseUnit(s.unit_text);
     } catch (const std::invalid_argument& e) {
@@ -168,7 +171,7 @@ Metrics::Metrics(const Model& model, const std::vector<MetricSpec>& specs, const
 void Metrics::Update(double t, const double* y) {
   for (auto& p : items_) {
     Item& m = *p;
-    if (!m.accumulates) continue;
+    if (!m.accumulates || m.final_only) continue;
     double v = m.is_time ? t : m.value.Evaluate(y);
     bool active = !m.has_when || m.when.Evaluate(y) != 0.0;
     if (!m.started) {
@@ -274,7 +277,9 @@ double DominantFrequency(const std::vector<double>& t, const std::vector<double>
 }
 }  // namespace
 
-std::vector<MetricValue> Metrics::Finish(const std::vector<std::vector<double>>& rows) const {
+std::vector<MetricValue> Metrics::Finish(double t_end, const double* y_end, const std::vector<std::vector<double>>& rows) {
+  for (auto& p : items_)
+    if (p->final_only) p->last = p->is_time ? t_end : p->value.Evaluate(y_end);
   std::vector<double> values(items_.size(), 0.0);
   std::vector<MetricValue> out;
   for (std::size_t k = 0; k < items_.size(); ++k) {

@@ -294,7 +294,7 @@ RunResult Simulation::Run() {
     result.t_final = t;
   }
   result.stats = stepper->stats();
-  if (metrics_) result.metrics = metrics_->Finish(rec.rows);
+  if (metrics_) result.metrics = metrics_->Finish(t, model_.y(), rec.rows);
   result.final_state = x;
   result.final_signals.assign(model_.y(), model_.y() + model_.num_signals());
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
