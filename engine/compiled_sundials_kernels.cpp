@@ -13,10 +13,20 @@ namespace {
 
 using Real = sunrealtype;
 
+// The element-wise kernels CVODE calls most (its predictor alone makes q(q+1)/2 linear sums
+// a step) in two versions, AVX2 and the baseline x86-64, chosen at load time (GCC's function
+// multiversioning): four doubles an instruction where the machine has them, and the same
+// binary everywhere. Without FMA in either, both round alike.
+#if defined(__x86_64__) && defined(__GNUC__)
+#define SKIDFLOW_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define SKIDFLOW_VECTOR_CLONES
+#endif
+
 inline Real* Data(N_Vector v) { return NV_DATA_S(v); }
 inline sunindextype Length(N_Vector v) { return NV_LENGTH_S(v); }
 
-void LinearSum(Real a, N_Vector x, Real b, N_Vector y, N_Vector z) {
+SKIDFLOW_VECTOR_CLONES void LinearSum(Real a, N_Vector x, Real b, N_Vector y, N_Vector z) {
   const Real *xd = Data(x), *yd = Data(y);
   Real* zd = Data(z);
   for (sunindextype i = 0, n = Length(z); i < n; ++i) zd[i] = a * xd[i] + b * yd[i];
@@ -32,7 +42,7 @@ void Div(N_Vector x, N_Vector y, N_Vector z) {
   Real* zd = Data(z);
   for (sunindextype i = 0, n = Length(z); i < n; ++i) zd[i] = xd[i] / yd[i];
 }
-void Scale(Real c, N_Vector x, N_Vector z) {
+SKIDFLOW_VECTOR_CLONES void Scale(Real c, N_Vector x, N_Vector z) {
   const Real* xd = Data(x);
   Real* zd = Data(z);
   for (sunindextype i = 0, n = Length(z); i < n; ++i) zd[i] = c * xd[i];
@@ -119,7 +129,7 @@ sunbooleantype InvTest(N_Vector x, N_Vector z) {
 }
 
 // Fused operations: one pass instead of a loop of the standard ones.
-int LinearCombination(int count, Real* c, N_Vector* x, N_Vector z) {
+SKIDFLOW_VECTOR_CLONES int LinearCombination(int count, Real* c, N_Vector* x, N_Vector z) {
   Real* zd = Data(z);
   const sunindextype n = Length(z);
   const Real* x0 = Data(x[0]);
@@ -134,7 +144,7 @@ int LinearCombination(int count, Real* c, N_Vector* x, N_Vector z) {
   }
   return 0;
 }
-int ScaleAddMulti(int count, Real* a, N_Vector x, N_Vector* y, N_Vector* z) {
+SKIDFLOW_VECTOR_CLONES int ScaleAddMulti(int count, Real* a, N_Vector x, N_Vector* y, N_Vector* z) {
   const Real* xd = Data(x);
   const sunindextype n = Length(x);
   for (int k = 0; k < count; ++k) {

@@ -35,7 +35,17 @@ bool SmallLu::SamePattern(const Index* start, const Index* row) const {
 
 template <class Index>
 void SmallLu::Scatter(const Index* start, const Index* row, const double* value, bool permuted) {
-  std::fill(a_.begin(), a_.end(), 0.0);
+  if (permuted) {  // along the structure, which holds the pattern: only its entries are read
+    for (int k = 0; k < n_; ++k) {
+      At(k, k) = 0.0;
+      for (int e = l_start_[static_cast<std::size_t>(k)]; e < l_start_[static_cast<std::size_t>(k) + 1]; ++e)
+        At(l_row_[static_cast<std::size_t>(e)], k) = 0.0;
+      for (int e = ut_start_[static_cast<std::size_t>(k)]; e < ut_start_[static_cast<std::size_t>(k) + 1]; ++e)
+        At(ut_row_[static_cast<std::size_t>(e)], k) = 0.0;
+    }
+  } else {
+    std::fill(a_.begin(), a_.end(), 0.0);
+  }
   for (int j = 0; j < n_; ++j)
     for (Index e = start[j]; e < start[j + 1]; ++e) {
       const int i = static_cast<int>(row[e]);

@@ -126,6 +126,32 @@ void BM_F111Stop(benchmark::State& state) {
 }
 BENCHMARK(BM_F111Stop)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3)->ArgName("native")->Arg(0)->Arg(1);
 
+// The default stop (native) across the tolerances at which its distance is converged (rtol
+// 3e-7 to 1e-6, atol rtol/10; the case's notes), and with the two solver choices the speed
+// came from switched back one at a time: KLU for the Newton matrix, SUNDIALS' own error
+// weights. The stick-slip of the brake piston makes the step count vary with any of these by
+// some 20 %, so each row's steps are reported beside its time.
+void BM_F111StopVariant(benchmark::State& state) {
+  Case c = LoadCase(kRoot + "/cases/f111_flywheel_modulated.json");
+  c.run.evaluation = "native";
+  c.run.rtol = static_cast<double>(state.range(0)) * 1e-8;
+  c.run.atol = c.run.rtol / 10;
+  c.run.linear_solver = state.range(1) == 1 ? "klu" : "small_lu";
+  c.run.rtol_relative_to = state.range(2) == 1 ? "current" : "largest";
+  RunResult last;
+  for (auto _ : state) {
+    Model model = Link(c);
+    last = Simulation(model, c.run, c.record, c.metrics).Run();
+  }
+  state.counters["real_time_factor"] = last.t_final / last.wall_seconds;
+  state.counters["steps"] = static_cast<double>(last.stats.steps);
+  for (const MetricValue& m : last.metrics)
+    if (m.id == "DIST") state.counters["distance_ft"] = m.value;
+}
+BENCHMARK(BM_F111StopVariant)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3)
+    ->ArgNames({"rtol_e8", "klu", "current_weights"})
+    ->Args({30, 0, 0})->Args({50, 0, 0})->Args({100, 0, 0})->Args({50, 1, 0})->Args({50, 0, 1})->Args({50, 1, 1});
+
 }  // namespace
 
 BENCHMARK_MAIN();
