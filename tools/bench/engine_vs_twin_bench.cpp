@@ -110,9 +110,9 @@ void BM_F111Derivative(benchmark::State& state) {
 }
 BENCHMARK(BM_F111Derivative)->ArgName("native")->Arg(0)->Arg(1);
 
-void BM_F111Stop(benchmark::State& state) {
-  Case c = LoadCase(kRoot + "/cases/f111_flywheel_modulated.json");
-  c.run.evaluation = state.range(0) == 1 ? "native" : "interpreted";
+// Runs a case's stop once per iteration and reports the last run: its real-time factor, steps,
+// rejected steps, derivative evaluations and stopping distance (metric DIST).
+void RunStop(benchmark::State& state, const Case& c) {
   RunResult last;
   for (auto _ : state) {
     Model model = Link(c);
@@ -123,6 +123,14 @@ void BM_F111Stop(benchmark::State& state) {
   state.counters["steps"] = static_cast<double>(last.stats.steps);
   state.counters["rejected"] = static_cast<double>(last.stats.rejected);
   state.counters["evaluations"] = static_cast<double>(last.stats.evaluations);
+  for (const MetricValue& m : last.metrics)
+    if (m.id == "DIST") state.counters["distance_ft"] = m.value;
+}
+
+void BM_F111Stop(benchmark::State& state) {
+  Case c = LoadCase(kRoot + "/cases/f111_flywheel_modulated.json");
+  c.run.evaluation = state.range(0) == 1 ? "native" : "interpreted";
+  RunStop(state, c);
 }
 BENCHMARK(BM_F111Stop)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3)->ArgName("native")->Arg(0)->Arg(1);
 
@@ -138,15 +146,7 @@ void BM_F111StopVariant(benchmark::State& state) {
   c.run.atol = c.run.rtol / 10;
   c.run.linear_solver = state.range(1) == 1 ? "klu" : "small_lu";
   c.run.rtol_relative_to = state.range(2) == 1 ? "current" : "largest";
-  RunResult last;
-  for (auto _ : state) {
-    Model model = Link(c);
-    last = Simulation(model, c.run, c.record, c.metrics).Run();
-  }
-  state.counters["real_time_factor"] = last.t_final / last.wall_seconds;
-  state.counters["steps"] = static_cast<double>(last.stats.steps);
-  for (const MetricValue& m : last.metrics)
-    if (m.id == "DIST") state.counters["distance_ft"] = m.value;
+  RunStop(state, c);
 }
 BENCHMARK(BM_F111StopVariant)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3)
     ->ArgNames({"rtol_e8", "klu", "current_weights"})
