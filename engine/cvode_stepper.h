@@ -27,7 +27,11 @@
 namespace skidflow {
 
 // Up to this many states "auto" factors the Newton matrix with engine/small_lu_solver.h.
-// Basis: tools/bench (the LinearSolver benchmarks).
+// Basis: build/bench_linear (tools/bench/linear_solver_bench.cpp), one factorization and eight
+// solves of the F-111 Newton matrix repeated along the diagonal: 0.75 of KLU's time at 37
+// states, 0.67 at 296. The small LU has no fill-reducing ordering and a work array of n^2, so
+// above 100 states, where no model of the report's yet exists to measure, KLU and its
+// ordering are kept.
 constexpr int kSmallLuLimit = 100;
 
 class CvodeStepper : public Stepper {
