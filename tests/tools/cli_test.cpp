@@ -99,13 +99,15 @@ TEST_CASE("diagram_run --evaluation native gives the interpreted run's numbers",
 
 TEST_CASE("diagram_run --linear-solver: KLU and the small LU give the same stop", "[cli][lu]") {
   // Both factor the same Newton matrices exactly but for rounding, so the runs may part by
-  // rounding only: final values agree far inside the case's tolerance (rtol 1e-6).
+  // rounding only: final values agree far inside the tolerance (rtol 1e-6). The hydraulics
+  // step under cvode (the case itself uses dopri5, which has no Newton matrix).
   std::string a = WriteTemp("small_lu.json", ""), b = WriteTemp("klu.json", "");
-  const std::string c = SourcePath("cases/hydraulics_step.json");
+  const std::string c = SourcePath("cases/hydraulics_step.json") + " --solver cvode";
   REQUIRE(RunCommand(kRun + " " + c + " --linear-solver small_lu --summary " + a).status == 0);
   REQUIRE(RunCommand(kRun + " " + c + " --linear-solver klu --summary " + b).status == 0);
   std::ifstream sa(a), sb(b);
   skidflow::Json ja = skidflow::Json::parse(sa), jb = skidflow::Json::parse(sb);
+  REQUIRE(ja.at("solver") == "cvode");
   for (const auto& [name, value] : ja.at("final_values").items()) {
     INFO(name);
     const double x = value.at("value").get<double>(), y = jb.at("final_values").at(name).at("value").get<double>();
