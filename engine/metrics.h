@@ -44,10 +44,10 @@ class Metrics {
   ~Metrics();
   // Called at the start and after every accepted step with the signals at t.
   void Update(double t, const double* y);
-  // Finishes the run: (t, y) are the time and signals at its end; `rows` is the recording
-  // (time first, then the recorded signals in the order given to the constructor), for
-  // dominant frequencies.
-  std::vector<MetricValue> Finish(double t, const double* y, const std::vector<std::vector<double>>& rows);
+  // Finishes the run: (t_end, y_end) are the time and signals at its end; `rows` is the
+  // recording (time first, then the recorded signals in the order given to the constructor),
+  // for dominant frequencies.
+  std::vector<MetricValue> Finish(double t_end, const double* y_end, const std::vector<std::vector<double>>& rows);
   bool empty() const { return items_.empty(); }
 
  private:

@@ -20,41 +20,38 @@ constexpr double kPivotThreshold = 0.1;
 }  // namespace
 
 SmallLu::SmallLu(int size)
-    : n_(size), a_(static_cast<std::size_t>(size) * static_cast<std::size_t>(size)), order_(size),
+    : n_(size), a_(static_cast<std::size_t>(size) * size), order_(size),
       position_(size), work_(size) {}
 
-template <class Index>
-bool SmallLu::SamePattern(const Index* start, const Index* row) const {
+bool SmallLu::SamePattern(const sunindextype* start, const sunindextype* row) const {
   if (pattern_start_.empty()) return false;
   for (int j = 0; j <= n_; ++j)
-    if (pattern_start_[static_cast<std::size_t>(j)] != start[j]) return false;
-  for (int e = 0; e < pattern_start_[static_cast<std::size_t>(n_)]; ++e)
-    if (pattern_row_[static_cast<std::size_t>(e)] != row[e]) return false;
+    if (pattern_start_[j] != start[j]) return false;
+  for (sunindextype e = 0; e < pattern_start_[n_]; ++e)
+    if (pattern_row_[e] != row[e]) return false;
   return true;
 }
 
-template <class Index>
-void SmallLu::Scatter(const Index* start, const Index* row, const double* value, bool permuted) {
+void SmallLu::Scatter(const sunindextype* start, const sunindextype* row, const double* value, bool permuted) {
   if (permuted) {  // along the structure, which holds the pattern: only its entries are read
     for (int k = 0; k < n_; ++k) {
       At(k, k) = 0.0;
-      for (int e = l_start_[static_cast<std::size_t>(k)]; e < l_start_[static_cast<std::size_t>(k) + 1]; ++e)
-        At(l_row_[static_cast<std::size_t>(e)], k) = 0.0;
-      for (int e = ut_start_[static_cast<std::size_t>(k)]; e < ut_start_[static_cast<std::size_t>(k) + 1]; ++e)
-        At(ut_row_[static_cast<std::size_t>(e)], k) = 0.0;
+      for (int e = l_start_[k]; e < l_start_[k + 1]; ++e)
+        At(l_row_[e], k) = 0.0;
+      for (int e = ut_start_[k]; e < ut_start_[k + 1]; ++e)
+        At(ut_row_[e], k) = 0.0;
     }
   } else {
     std::fill(a_.begin(), a_.end(), 0.0);
   }
   for (int j = 0; j < n_; ++j)
-    for (Index e = start[j]; e < start[j + 1]; ++e) {
+    for (sunindextype e = start[j]; e < start[j + 1]; ++e) {
       const int i = static_cast<int>(row[e]);
-      At(permuted ? position_[static_cast<std::size_t>(i)] : i, j) = value[e];
+      At(permuted ? position_[i] : i, j) = value[e];
     }
 }
 
-template <class Index>
-int SmallLu::Factor(const Index* start, const Index* row, const double* value) {
+int SmallLu::Factor(const sunindextype* start, const sunindextype* row, const double* value) {
   if (!SamePattern(start, row)) {
     pattern_start_.assign(start, start + n_ + 1);
     pattern_row_.assign(row, row + start[n_]);
@@ -78,12 +75,9 @@ int SmallLu::Factor(const Index* start, const Index* row, const double* value) {
   return zero_pivot;
 }
 
-template int SmallLu::Factor<long>(const long*, const long*, const double*);
-template int SmallLu::Factor<int>(const int*, const int*, const double*);
-
 int SmallLu::FactorWithPartialPivoting() {
   const int n = n_;
-  for (int r = 0; r < n; ++r) order_[static_cast<std::size_t>(r)] = r;
+  for (int r = 0; r < n; ++r) order_[r] = r;
   for (int k = 0; k < n; ++k) {
     int p = k;
     double largest = std::abs(At(k, k));
@@ -95,7 +89,7 @@ int SmallLu::FactorWithPartialPivoting() {
     if (largest == 0.0) return k;
     if (p != k) {
       for (int j = 0; j < n; ++j) std::swap(At(k, j), At(p, j));
-      std::swap(order_[static_cast<std::size_t>(k)], order_[static_cast<std::size_t>(p)]);
+      std::swap(order_[k], order_[p]);
     }
     const double inverse = 1.0 / At(k, k);
     for (int i = k + 1; i < n; ++i) At(i, k) *= inverse;
@@ -105,7 +99,7 @@ int SmallLu::FactorWithPartialPivoting() {
       for (int i = k + 1; i < n; ++i) At(i, j) -= At(i, k) * u;
     }
   }
-  for (int r = 0; r < n; ++r) position_[static_cast<std::size_t>(order_[static_cast<std::size_t>(r)])] = r;
+  for (int r = 0; r < n; ++r) position_[order_[r]] = r;
   return -1;
 }
 
@@ -113,11 +107,11 @@ int SmallLu::FactorWithPartialPivoting() {
 // can be nonzero where P*A has one, or where some step k < i, j has (i, k) and (k, j).
 void SmallLu::FindStructure() {
   const int n = n_;
-  std::vector<char> s(static_cast<std::size_t>(n) * static_cast<std::size_t>(n), 0);
-  auto at = [&](int i, int j) -> char& { return s[static_cast<std::size_t>(j) * static_cast<std::size_t>(n) + static_cast<std::size_t>(i)]; };
+  std::vector<char> s(static_cast<std::size_t>(n) * n, 0);
+  auto at = [&](int i, int j) -> char& { return s[static_cast<std::size_t>(j) * n + i]; };
   for (int j = 0; j < n; ++j)
-    for (int e = pattern_start_[static_cast<std::size_t>(j)]; e < pattern_start_[static_cast<std::size_t>(j) + 1]; ++e)
-      at(position_[static_cast<std::size_t>(pattern_row_[static_cast<std::size_t>(e)])], j) = 1;
+    for (sunindextype e = pattern_start_[j]; e < pattern_start_[j + 1]; ++e)
+      at(position_[pattern_row_[e]], j) = 1;
   l_start_.assign(1, 0); u_start_.assign(1, 0);
   l_row_.clear(); u_column_.clear();
   for (int k = 0; k < n; ++k) {
@@ -125,8 +119,8 @@ void SmallLu::FindStructure() {
       if (at(i, k)) l_row_.push_back(i);
     for (int j = k + 1; j < n; ++j)
       if (at(k, j)) u_column_.push_back(j);
-    for (std::size_t a = static_cast<std::size_t>(l_start_.back()); a < l_row_.size(); ++a)
-      for (std::size_t b = static_cast<std::size_t>(u_start_.back()); b < u_column_.size(); ++b)
+    for (std::size_t a = l_start_.back(); a < l_row_.size(); ++a)
+      for (std::size_t b = u_start_.back(); b < u_column_.size(); ++b)
         at(l_row_[a], u_column_[b]) = 1;
     l_start_.push_back(static_cast<int>(l_row_.size()));
     u_start_.push_back(static_cast<int>(u_column_.size()));
@@ -142,19 +136,19 @@ void SmallLu::FindStructure() {
 
 bool SmallLu::RefactorAlongStructure() {
   for (int k = 0; k < n_; ++k) {
-    const int l0 = l_start_[static_cast<std::size_t>(k)], l1 = l_start_[static_cast<std::size_t>(k) + 1];
+    const int l0 = l_start_[k], l1 = l_start_[k + 1];
     const double pivot = At(k, k);
     double largest = 0.0;
-    for (int e = l0; e < l1; ++e) largest = std::max(largest, std::abs(At(l_row_[static_cast<std::size_t>(e)], k)));
+    for (int e = l0; e < l1; ++e) largest = std::max(largest, std::abs(At(l_row_[e], k)));
     if (!(std::abs(pivot) >= kPivotThreshold * largest) || pivot == 0.0) return false;
     const double inverse = 1.0 / pivot;
-    for (int e = l0; e < l1; ++e) At(l_row_[static_cast<std::size_t>(e)], k) *= inverse;
-    for (int f = u_start_[static_cast<std::size_t>(k)]; f < u_start_[static_cast<std::size_t>(k) + 1]; ++f) {
-      const int j = u_column_[static_cast<std::size_t>(f)];
+    for (int e = l0; e < l1; ++e) At(l_row_[e], k) *= inverse;
+    for (int f = u_start_[k]; f < u_start_[k + 1]; ++f) {
+      const int j = u_column_[f];
       const double u = At(k, j);
       if (u == 0.0) continue;
       for (int e = l0; e < l1; ++e) {
-        const int i = l_row_[static_cast<std::size_t>(e)];
+        const int i = l_row_[e];
         At(i, j) -= At(i, k) * u;
       }
     }
@@ -165,13 +159,13 @@ bool SmallLu::RefactorAlongStructure() {
 void SmallLu::GatherFactors() {
   l_value_.resize(l_row_.size());
   ut_value_.resize(ut_row_.size());
-  inverse_diagonal_.resize(static_cast<std::size_t>(n_));
+  inverse_diagonal_.resize(n_);
   for (int k = 0; k < n_; ++k) {
-    for (int e = l_start_[static_cast<std::size_t>(k)]; e < l_start_[static_cast<std::size_t>(k) + 1]; ++e)
-      l_value_[static_cast<std::size_t>(e)] = At(l_row_[static_cast<std::size_t>(e)], k);
-    for (int e = ut_start_[static_cast<std::size_t>(k)]; e < ut_start_[static_cast<std::size_t>(k) + 1]; ++e)
-      ut_value_[static_cast<std::size_t>(e)] = At(ut_row_[static_cast<std::size_t>(e)], k);
-    inverse_diagonal_[static_cast<std::size_t>(k)] = 1.0 / At(k, k);
+    for (int e = l_start_[k]; e < l_start_[k + 1]; ++e)
+      l_value_[e] = At(l_row_[e], k);
+    for (int e = ut_start_[k]; e < ut_start_[k + 1]; ++e)
+      ut_value_[e] = At(ut_row_[e], k);
+    inverse_diagonal_[k] = 1.0 / At(k, k);
   }
 }
 

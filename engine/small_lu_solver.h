@@ -9,7 +9,7 @@
 // structure.
 //
 // Why by hand. KLU (SuiteSparse): at 37 states (F-111 flywheel, 141 nonzeros, L and U about
-// 110 off the diagonal) its per-solve bookkeeping (permutations, row scaling, block-
+// 160 off the diagonal) its per-solve bookkeeping (permutations, row scaling, block-
 // triangular structure) cost about 3,600 instructions a solve and its refactorization about
 // 13,000 (callgrind), many times the arithmetic. Eigen's PartialPivLU, dense and blocked for
 // large matrices, made the default stop slower than KLU (0.17 s against 0.126 s). The
@@ -19,6 +19,7 @@
 
 #include <sundials/sundials_context.h>
 #include <sundials/sundials_linearsolver.h>
+#include <sundials/sundials_types.h>
 
 #include <vector>
 
@@ -31,18 +32,15 @@ class SmallLu {
   int size() const { return n_; }
   // Factors the matrix whose column j holds rows row[start[j]..start[j+1]) with those values.
   // Returns -1, or the (0-based) elimination step of an exactly zero pivot: singular.
-  template <class Index>
-  int Factor(const Index* start, const Index* row, const double* value);
+  int Factor(const sunindextype* start, const sunindextype* row, const double* value);
   // Solves A x = b in place (b in, x out).
   void Solve(double* b);
   long full_factorizations() const { return full_factorizations_; }
 
  private:
-  double& At(int i, int j) { return a_[static_cast<std::size_t>(j) * static_cast<std::size_t>(n_) + static_cast<std::size_t>(i)]; }
-  template <class Index>
-  bool SamePattern(const Index* start, const Index* row) const;
-  template <class Index>
-  void Scatter(const Index* start, const Index* row, const double* value, bool permuted);
+  double& At(int i, int j) { return a_[static_cast<std::size_t>(j) * n_ + i]; }
+  bool SamePattern(const sunindextype* start, const sunindextype* row) const;
+  void Scatter(const sunindextype* start, const sunindextype* row, const double* value, bool permuted);
   int FactorWithPartialPivoting();  // on the scattered matrix; sets the row order
   void FindStructure();             // of L and U, from the pattern and the row order
   bool RefactorAlongStructure();    // false: a pivot failed the threshold test
@@ -50,7 +48,7 @@ class SmallLu {
 
   int n_;
   std::vector<double> a_;  // column-major n x n: the matrix, then its factors
-  std::vector<int> pattern_start_, pattern_row_;
+  std::vector<sunindextype> pattern_start_, pattern_row_;
   bool have_structure_ = false;
   std::vector<int> order_;     // row r of P*A is row order_[r] of A
   std::vector<int> position_;  // and row i of A is row position_[i] of P*A

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <functional>
+#include <numbers>
 
 #include "tests/test_support.h"
 
@@ -111,7 +112,7 @@ TEST_CASE("F-111 flywheel stop converges: ten times tighter tolerance moves it l
 // §2.5) and command no release. With the modulated controller's former 15 kt (304 in/s)
 // threshold, below the cut-off, the locked-wheel protection released fully at 28 ft/s.
 TEST_CASE("F-111 flywheel, modulated: no release is commanded for the sensor's vanished signal below its cut-off", "[f111]") {
-  const double cut_off = 150 * 2 * 3.14159265358979 / 60 * 22.3;  // in/s
+  const double cut_off = 150 * 2 * std::numbers::pi / 60 * 22.3;  // in/s
   Stop dry = RunF111("modulated", 1);
   const std::vector<double> vf = Column(dry.result, "VF"), iv = Column(dry.result, "IV");
   int slow = 0, released = 0;

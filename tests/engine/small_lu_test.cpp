@@ -20,7 +20,7 @@ namespace {
 // A matrix in compressed sparse columns, built from a dense one (its exact zeros left out
 // unless `keep` marks them as part of the pattern).
 struct Csc {
-  std::vector<long> start{0}, row;
+  std::vector<sunindextype> start{0}, row;
   std::vector<double> value;
 };
 
@@ -29,10 +29,10 @@ Csc FromDense(const Eigen::MatrixXd& a, const Eigen::MatrixXi& keep = Eigen::Mat
   for (Eigen::Index j = 0; j < a.cols(); ++j) {
     for (Eigen::Index i = 0; i < a.rows(); ++i)
       if (a(i, j) != 0.0 || (keep.size() > 0 && keep(i, j) != 0)) {
-        c.row.push_back(static_cast<long>(i));
+        c.row.push_back(i);
         c.value.push_back(a(i, j));
       }
-    c.start.push_back(static_cast<long>(c.row.size()));
+    c.start.push_back(static_cast<sunindextype>(c.row.size()));
   }
   return c;
 }

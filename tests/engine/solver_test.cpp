@@ -28,6 +28,22 @@ double OscillatorExact(double t) {
   return std::exp(-zeta * w * t) * (std::cos(wd * t) + zeta * w / wd * std::sin(wd * t));
 }
 
+// The oscillator under `run`, X recorded every 10 ms.
+RunResult RunOscillator(const RunSettings& run) {
+  RecordSettings record;
+  record.signals = {"X"};
+  record.interval = 0.01;
+  return RunDiagramText(kOscillator, run, record);
+}
+
+// The largest |X - exact| over the recorded instants.
+double WorstOscillatorError(const RunResult& r) {
+  std::vector<double> x = Column(r, "X"), t = Column(r, "t");
+  double worst = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) worst = std::max(worst, std::abs(x[i] - OscillatorExact(t[i])));
+  return worst;
+}
+
 double Rk4Error(double dt) {
   RunSettings run;
   run.solver = "rk4";
@@ -53,14 +69,8 @@ TEST_CASE("the adaptive solver meets its tolerance on the damped oscillator", "[
     run.rtol = rtol;
     run.atol = rtol;
     run.t_end = 2.0;
-    RecordSettings record;
-    record.signals = {"X"};
-    record.interval = 0.01;
-    RunResult r = RunDiagramText(kOscillator, run, record);
-    std::vector<double> x = Column(r, "X");
-    std::vector<double> t = Column(r, "t");
-    double worst = 0.0;
-    for (std::size_t i = 0; i < x.size(); ++i) worst = std::max(worst, std::abs(x[i] - OscillatorExact(t[i])));
+    RunResult r = RunOscillator(run);
+    const double worst = WorstOscillatorError(r);
     INFO("rtol " << rtol << ": worst error " << worst << " over " << r.stats.steps << " steps");
     // Each accepted step's local error is held below the tolerance (the solution's amplitude
     // is at most 1, so rtol and atol act alike); the damped oscillator's flow does not
@@ -79,10 +89,7 @@ TEST_CASE("recording is at the interval, whatever the step", "[solver]") {
   run.solver = "rk4";
   run.dt = 0.003;  // does not divide the interval
   run.t_end = 0.1;
-  RecordSettings record;
-  record.signals = {"X"};
-  record.interval = 0.01;
-  RunResult r = RunDiagramText(kOscillator, run, record);
+  RunResult r = RunOscillator(run);
   std::vector<double> t = Column(r, "t");
   REQUIRE(t.size() == 11);
   for (std::size_t i = 0; i < t.size(); ++i) CHECK_THAT(t[i], WithinAbs(0.01 * static_cast<double>(i), 1e-12));
@@ -128,13 +135,8 @@ TEST_CASE("the BDF solver meets its tolerance on the damped oscillator", "[solve
   run.rtol = 1e-8;
   run.atol = 1e-8;
   run.t_end = 2.0;
-  RecordSettings record;
-  record.signals = {"X"};
-  record.interval = 0.01;
-  RunResult r = RunDiagramText(kOscillator, run, record);
-  std::vector<double> x = Column(r, "X"), t = Column(r, "t");
-  double worst = 0.0;
-  for (std::size_t i = 0; i < x.size(); ++i) worst = std::max(worst, std::abs(x[i] - OscillatorExact(t[i])));
+  RunResult r = RunOscillator(run);
+  const double worst = WorstOscillatorError(r);
   INFO("worst error " << worst << " over " << r.stats.steps << " steps");
   CHECK(worst < static_cast<double>(r.stats.steps) * 1e-8);  // as for dopri5: sum of local errors
 }
@@ -177,16 +179,11 @@ TEST_CASE("BDF error weights relative to each state's largest magnitude: a decay
     run.atol = 1e-12;
     run.t_end = 30.0;
     run.rtol_relative_to = reference;
-    RecordSettings record;
-    record.signals = {"X"};
-    record.interval = 0.01;
-    return RunDiagramText(kOscillator, run, record);
+    return RunOscillator(run);
   };
   RunResult largest = run_with("largest"), current = run_with("current");
   for (const RunResult* r : {&largest, &current}) {
-    std::vector<double> x = Column(*r, "X"), t = Column(*r, "t");
-    double worst = 0.0;
-    for (std::size_t i = 0; i < x.size(); ++i) worst = std::max(worst, std::abs(x[i] - OscillatorExact(t[i])));
+    const double worst = WorstOscillatorError(*r);
     INFO("worst error " << worst << " over " << r->stats.steps << " steps");
     CHECK(worst < static_cast<double>(r->stats.steps) * 1e-6);
   }

@@ -34,9 +34,14 @@ struct Triplet {
   double value;
 };
 
+struct Block {
+  int size = 0;
+  std::vector<Triplet> entries;
+};
+
 // I - gamma*J of the F-111 model at its initial state, as (row, column, value) on the
 // pattern read off the diagrams.
-std::vector<Triplet> F111NewtonMatrix(int& size) {
+Block F111NewtonMatrix() {
   Case c = LoadCase(std::string(SKIDFLOW_SOURCE_DIR) + "/cases/f111_flywheel_modulated.json");
   Model model = Link(c);
   const JacobianPattern pattern = FindJacobianPattern(model);
@@ -44,27 +49,25 @@ std::vector<Triplet> F111NewtonMatrix(int& size) {
   std::vector<double> x(n), f(n), fp(n);
   model.InitialState(x.data());
   model.Evaluate(0.0, x.data(), f.data());
-  std::vector<Triplet> out;
+  Block out{n, {}};
   const double gamma = 1e-4;
   for (int j = 0; j < n; ++j) {
     std::vector<double> xp = x;
     const double h = 1e-7 * std::max(1.0, std::abs(x[j]));
     xp[j] += h;
     model.Evaluate(0.0, xp.data(), fp.data());
-    for (int i : pattern.rows_of_column[j]) out.push_back({i, j, (i == j ? 1.0 : 0.0) - gamma * (fp[i] - f[i]) / h});
+    for (int i : pattern.rows_of_column[j]) out.entries.push_back({i, j, (i == j ? 1.0 : 0.0) - gamma * (fp[i] - f[i]) / h});
   }
-  size = n;
   return out;
 }
 
 SUNMatrix Replicated(SUNContext context, int copies, int& n) {
-  int block = 0;
-  static const std::vector<Triplet> one = F111NewtonMatrix(block);
-  static const int block_size = block;
+  static const Block one = F111NewtonMatrix();  // linked once for all the benchmarks
+  const int block_size = one.size;
   n = block_size * copies;
   std::vector<std::vector<std::pair<int, double>>> columns(n);
   for (int c = 0; c < copies; ++c) {
-    for (const Triplet& t : one) columns[c * block_size + t.column].push_back({c * block_size + t.row, t.value});
+    for (const Triplet& t : one.entries) columns[c * block_size + t.column].push_back({c * block_size + t.row, t.value});
     if (c + 1 < copies) columns[c * block_size].push_back({(c + 1) * block_size, 1e-3});  // the chain
   }
   long nonzeros = 0;
