@@ -19,70 +19,29 @@ find_package(SUNDIALS 6 REQUIRED)          # libsundials-dev: CVODE for stiff mo
 set(SKIDFLOW_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
   -Wno-restrict)  # GCC 12 reports std::string concatenation falsely (GCC bug 105329)
 
-# The blocks' numerical kernels, embedded as text in every natively compiled model.
-file(READ blocks/kernels.h SKIDFLOW_KERNELS)
-configure_file(engine/native_kernels_text.cpp.in generated/native_kernels_text.cpp @ONLY)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS blocks/kernels.h)
+# One static library per layer, each linking only the layers below it, so that an include
+# pointing upward fails to link (tools/check_layers.py checks the includes themselves):
+#   core < expr < blocks < solvers < spec < model < run < report < tools
+function(skidflow_layer name)
+  cmake_parse_arguments(LAYER "" "" "SOURCES;DEPENDS" ${ARGN})
+  add_library(${name} STATIC ${LAYER_SOURCES})
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} PUBLIC ${LAYER_DEPENDS})
+  target_compile_options(${name} PRIVATE ${SKIDFLOW_WARNINGS})
+endfunction()
 
-add_library(skidflow_engine STATIC
-  engine/error.cpp
-  engine/units.cpp
-  engine/json_file.cpp
-  engine/expression_functions.cpp
-  engine/expression_parser.cpp
-  engine/expression_tree.cpp
-  engine/expression_dimension.cpp
-  engine/expression_program.cpp
-  engine/diagram.cpp
-  engine/case.cpp
-  engine/signal_table.cpp
-  engine/instance_scope.cpp
-  engine/linker.cpp
-  engine/model.cpp
-  engine/scheduler.cpp
-  engine/stepper.cpp
-  engine/rk4.cpp
-  engine/dopri5.cpp
-  engine/cvode_stepper.cpp
-  engine/small_lu_solver.cpp
-  engine/compiled_sundials_kernels.cpp
-  engine/simulation.cpp
-  engine/trim.cpp
-  engine/metrics.cpp
-  engine/output_files.cpp
-  engine/summary.cpp
-  engine/dot_export.cpp
-  engine/native_code.cpp
-  engine/native_model.cpp
-  engine/jacobian_pattern.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/generated/native_kernels_text.cpp
-  blocks/block.cpp
-  blocks/registry.cpp
-  blocks/table_data.cpp
-  blocks/constant.cpp
-  blocks/clock.cpp
-  blocks/function.cpp
-  blocks/integrator.cpp
-  blocks/limited_integrator.cpp
-  blocks/lag.cpp
-  blocks/lookup_1d.cpp
-  blocks/lookup_2d.cpp
-  blocks/limiter.cpp
-  blocks/dead_zone.cpp
-  blocks/relay.cpp
-  blocks/switch.cpp
-  blocks/step.cpp
-  blocks/ramp.cpp
-)
-target_include_directories(skidflow_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(skidflow_engine PUBLIC nlohmann_json::nlohmann_json Boost::boost Eigen3::Eigen
-  SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared
-  SUNDIALS::sunlinsolklu_shared SUNDIALS::sunmatrixsparse_shared)
-target_compile_options(skidflow_engine PRIVATE ${SKIDFLOW_WARNINGS})
-# The compiler that builds skidflow also compiles models for native evaluation.
-set_source_files_properties(engine/native_model.cpp PROPERTIES
-  COMPILE_DEFINITIONS "SKIDFLOW_CXX_COMPILER=\"${CMAKE_CXX_COMPILER}\"")
-target_link_libraries(skidflow_engine PUBLIC ${CMAKE_DL_LIBS})
+add_subdirectory(engine/core)
+add_subdirectory(engine/expr)
+add_subdirectory(blocks)
+add_subdirectory(engine/solvers)
+add_subdirectory(engine/spec)
+add_subdirectory(engine/model)
+add_subdirectory(engine/run)
+add_subdirectory(engine/report)
+
+# Everything a program or test needs.
+add_library(skidflow_engine INTERFACE)
+target_link_libraries(skidflow_engine INTERFACE skidflow_report)
 
 add_executable(diagram_run tools/diagram_run.cpp)
 target_link_libraries(diagram_run PRIVATE skidflow_engine CLI11::CLI11)

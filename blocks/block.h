@@ -16,11 +16,11 @@
 #include <string>
 #include <vector>
 
-#include "engine/error.h"
+#include "engine/core/error.h"
 
 namespace skidflow {
 
-class CodeWriter;  // engine/native_code.h
+class CodeWriter;  // engine/expr/code_writer.h
 
 struct EvalContext {
   double t;
@@ -67,7 +67,7 @@ class Block {
   virtual void CalcOutput(const EvalContext& c) const = 0;
   // Writes xdot for the block's states. Called after every CalcOutput of the evaluation.
   virtual void CalcDerivative(const EvalContext& /*c*/) const {}
-  // The same two as C++ statements for native evaluation (engine/native_code.h): each must
+  // The same two as C++ statements for native evaluation (engine/expr/code_writer.h): each must
   // compute exactly what CalcOutput and CalcDerivative compute, operation for operation.
   virtual void EmitOutput(CodeWriter& w) const = 0;
   virtual void EmitDerivative(CodeWriter& /*w*/) const {}

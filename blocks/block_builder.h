@@ -2,7 +2,7 @@
 // signals resolved to slots, expressions compiled, constant fields folded to internal units,
 // and problems reported with the block's file, JSON pointer and equation.
 //
-// The linker implements it (engine/linker.cpp); blocks see only this interface.
+// The linker implements it (engine/model/linker.cpp); blocks see only this interface.
 #pragma once
 
 #include <memory>
@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "blocks/block.h"
-#include "engine/expression.h"
-#include "engine/json_file.h"
-#include "engine/units.h"
+#include "engine/expr/expression.h"
+#include "engine/core/json_file.h"
+#include "engine/core/units.h"
 
 namespace skidflow {
 

@@ -1,7 +1,9 @@
-#include "blocks/function.h"
+// Block type "function". An expression over signals and parameters ("expr"), compiled once at load: one rectangle of the report's flow diagrams.
 
-#include "engine/expression_program.h"
-#include "engine/native_code.h"
+#include "blocks/block_types.h"
+
+#include "engine/expr/expression_program.h"
+#include "engine/expr/code_writer.h"
 
 namespace skidflow {
 

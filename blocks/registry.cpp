@@ -1,19 +1,6 @@
 #include "blocks/registry.h"
 
-#include "blocks/clock.h"
-#include "blocks/constant.h"
-#include "blocks/dead_zone.h"
-#include "blocks/function.h"
-#include "blocks/integrator.h"
-#include "blocks/lag.h"
-#include "blocks/limited_integrator.h"
-#include "blocks/limiter.h"
-#include "blocks/lookup_1d.h"
-#include "blocks/lookup_2d.h"
-#include "blocks/ramp.h"
-#include "blocks/relay.h"
-#include "blocks/step.h"
-#include "blocks/switch.h"
+#include "blocks/block_types.h"
 
 namespace skidflow {
 

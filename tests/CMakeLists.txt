@@ -8,19 +8,19 @@ target_compile_definitions(skidflow_test_main PUBLIC
   SKIDFLOW_DIAGRAM_DOT="$<TARGET_FILE:diagram_dot>")
 
 add_executable(skidflow_tests
-  engine/units_test.cpp
-  engine/expression_test.cpp
-  engine/dimension_test.cpp
-  engine/scheduler_test.cpp
-  engine/solver_test.cpp
-  engine/bad_input_test.cpp
-  engine/case_test.cpp
-  engine/repository_test.cpp
-  engine/trim_metrics_test.cpp
-  engine/native_test.cpp
-  engine/jacobian_pattern_test.cpp
-  engine/sundials_kernels_test.cpp
-  engine/small_lu_test.cpp
+  core/units_test.cpp
+  expr/expression_test.cpp
+  expr/dimension_test.cpp
+  model/scheduler_test.cpp
+  solvers/solver_test.cpp
+  spec/bad_input_test.cpp
+  spec/case_test.cpp
+  diagrams/repository_test.cpp
+  run/trim_metrics_test.cpp
+  run/native_test.cpp
+  model/jacobian_pattern_test.cpp
+  solvers/sundials_kernels_test.cpp
+  solvers/small_lu_test.cpp
   diagrams/brake_test.cpp
   diagrams/hydraulics_test.cpp
   diagrams/flywheel_test.cpp
@@ -39,3 +39,7 @@ target_link_libraries(skidflow_tests PRIVATE skidflow_test_main skidflow_twin)
 add_dependencies(skidflow_tests diagram_run diagram_dot)
 # Natively compiled models are cached inside the build tree, not in the user's cache.
 catch_discover_tests(skidflow_tests PROPERTIES ENVIRONMENT "SKIDFLOW_CACHE_DIR=${CMAKE_BINARY_DIR}/native_cache")
+
+# The layering: no include points up the layers (tools/check_layers.py).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME "no include points up the layers" COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/check_layers.py ${PROJECT_SOURCE_DIR})

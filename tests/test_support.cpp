@@ -9,7 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "engine/error.h"
+#include "engine/core/error.h"
 
 namespace skidflow::test {
 

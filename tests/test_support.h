@@ -4,10 +4,10 @@
 #include <string>
 #include <vector>
 
-#include "engine/case.h"
-#include "engine/linker.h"
-#include "engine/model.h"
-#include "engine/simulation.h"
+#include "engine/spec/case.h"
+#include "engine/model/linker.h"
+#include "engine/model/model.h"
+#include "engine/run/simulation.h"
 
 namespace skidflow::test {
 

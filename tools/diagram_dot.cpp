@@ -4,11 +4,11 @@
 #include <cstdlib>
 #include <iostream>
 
-#include "engine/case.h"
-#include "engine/diagram.h"
-#include "engine/dot_export.h"
-#include "engine/linker.h"
-#include "engine/output_files.h"
+#include "engine/spec/case.h"
+#include "engine/spec/diagram.h"
+#include "engine/report/dot_export.h"
+#include "engine/model/linker.h"
+#include "engine/report/output_files.h"
 
 using namespace skidflow;
 

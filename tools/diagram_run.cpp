@@ -3,12 +3,12 @@
 #include <cstdio>
 #include <iostream>
 
-#include "engine/case.h"
-#include "engine/linker.h"
-#include "engine/output_files.h"
-#include "engine/simulation.h"
-#include "engine/stepper.h"
-#include "engine/summary.h"
+#include "engine/spec/case.h"
+#include "engine/model/linker.h"
+#include "engine/report/output_files.h"
+#include "engine/run/simulation.h"
+#include "engine/solvers/registry.h"
+#include "engine/report/summary.h"
 
 using namespace skidflow;
 

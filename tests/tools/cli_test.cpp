@@ -83,7 +83,7 @@ TEST_CASE("diagram_run's options override the case", "[cli]") {
 }
 
 TEST_CASE("diagram_run --evaluation native gives the interpreted run's numbers", "[cli][native]") {
-  // The native code computes what the blocks compute (tests/engine/native_test.cpp), so the
+  // The native code computes what the blocks compute (tests/run/native_test.cpp), so the
   // two summaries agree in every final value and in the step count.
   std::string a = WriteTemp("interpreted.json", ""), b = WriteTemp("native.json", "");
   REQUIRE(RunCommand(kRun + " " + kExample + " --evaluation interpreted --summary " + a).status == 0);

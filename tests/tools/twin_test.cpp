@@ -2,7 +2,7 @@
 // the engine-overhead benchmark compares the same work.
 #include <catch2/catch.hpp>
 
-#include "engine/rk4.h"
+#include "engine/solvers/rk4.h"
 #include "tests/test_support.h"
 #include "tools/bench/twin_brake_line.h"
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/case.h"
-#include "engine/linker.h"
+#include "engine/spec/case.h"
+#include "engine/model/linker.h"
 
 using namespace skidflow;
 

@@ -1,6 +1,6 @@
 // Engine overhead and end-to-end speed. Run: build/bench_engine
 //  - one derivative evaluation of the brake on line option c: the engine's linked diagrams,
-//    interpreted and native (engine/native_model.h), against the hand-written twin
+//    interpreted and native (engine/run/native_evaluation.h), against the hand-written twin
 //    (tools/bench/twin_brake_line.h), same state, same work;
 //  - a 0.05 s fixed-step RK4 run of the three, same step;
 //  - one derivative evaluation of the whole default F-111 flywheel case, both ways;
@@ -11,11 +11,11 @@
 #include <string>
 #include <vector>
 
-#include "engine/case.h"
-#include "engine/linker.h"
-#include "engine/native_model.h"
-#include "engine/rk4.h"
-#include "engine/simulation.h"
+#include "engine/spec/case.h"
+#include "engine/model/linker.h"
+#include "engine/run/native_evaluation.h"
+#include "engine/solvers/rk4.h"
+#include "engine/run/simulation.h"
 #include "tools/bench/twin_brake_line.h"
 
 using namespace skidflow;

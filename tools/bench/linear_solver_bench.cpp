@@ -1,5 +1,5 @@
 // The factorization of CVODE's Newton matrix I - gamma*J: this project's small LU
-// (engine/small_lu_solver.h) against KLU, both through SUNDIALS' linear-solver interface as
+// (engine/solvers/cvode/small_lu_solver.h) against KLU, both through SUNDIALS' linear-solver interface as
 // CVODE calls them. Run: build/bench_linear
 //
 // The matrix: the F-111 flywheel model's Jacobian (difference quotients at its initial state,
@@ -8,7 +8,7 @@
 // that the sizes are those of models with one to eight such gears. One iteration is what
 // CVODE does between two Jacobians in the default stop: one factorization and eight solves
 // (41,606 Newton iterations to 5,097 factorizations). The crossover in size is the basis of
-// kSmallLuLimit (engine/cvode_stepper.h).
+// kSmallLuLimit (engine/solvers/cvode/cvode_stepper.h).
 #include <benchmark/benchmark.h>
 #include <nvector/nvector_serial.h>
 #include <sunlinsol/sunlinsol_klu.h>
@@ -19,11 +19,11 @@
 #include <string>
 #include <vector>
 
-#include "engine/case.h"
-#include "engine/jacobian_pattern.h"
-#include "engine/linker.h"
-#include "engine/model.h"
-#include "engine/small_lu_solver.h"
+#include "engine/spec/case.h"
+#include "engine/model/jacobian_pattern.h"
+#include "engine/model/linker.h"
+#include "engine/model/model.h"
+#include "engine/solvers/cvode/small_lu_solver.h"
 
 using namespace skidflow;
 

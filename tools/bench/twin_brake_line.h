@@ -6,7 +6,7 @@
 // show the two compute the same thing (tests/tools/twin_test.cpp).
 #pragma once
 
-#include "engine/stepper.h"
+#include "engine/solvers/stepper.h"
 
 namespace skidflow::bench {
 

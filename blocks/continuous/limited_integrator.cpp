@@ -1,0 +1,101 @@
+// Block type "limited_integrator". An integrator held between "lower" and "upper": at a limit the derivative is gated to zero while the input pushes outward, as Modelica's LimIntegrator does; the limit is taken and released only between steps.
+
+#include "blocks/block_types.h"
+
+#include "engine/core/kernels.h"
+#include "engine/expr/code_writer.h"
+
+namespace skidflow {
+
+namespace {
+class LimitedIntegratorBlock : public Block {
+ public:
+  LimitedIntegratorBlock(double initial, double lower, double upper)
+      : initial_(initial), lower_(lower), upper_(upper) {}
+  int num_states() const override { return 1; }
+  bool draws_as_integrator() const override { return true; }
+
+  void CalcOutput(const EvalContext& c) const override {
+    c.y[output_slot_] = kernels::Clamp(c.x[state_index_], lower_, upper_);
+  }
+  void CalcDerivative(const EvalContext& c) const override {
+    c.xdot[state_index_] = kernels::GatedRate(c.y[inputs_[0].slot], gate_);
+  }
+  void EmitOutput(CodeWriter& w) const override {
+    w.Statement(w.Y(output_slot_) + " = kernels::Clamp(" + w.X(state_index_) + ", " +
+                w.Constant(lower_) + ", " + w.Constant(upper_) + ");");
+  }
+  void EmitDerivative(CodeWriter& w) const override {
+    w.Statement(w.Xdot(state_index_) + " = kernels::GatedRate(" + w.Y(inputs_[0].slot) + ", " +
+                w.Mode(&gate_) + ");");
+  }
+  void InitialState(double* x) const override { x[0] = initial_; }
+  bool SetInitialValue(double value) override {
+    initial_ = value;
+    return true;
+  }
+  bool has_modes() const override { return true; }
+  // No switching functions: held on a limit by an input that tends to zero (a decaying
+  // rate), the sign of the input flickers with rounding, and a solver locating each flicker
+  // would chatter; the limit is taken and let go between steps.
+  void ResetMode(double /*t*/) override {
+    SetMode(initial_ >= upper_ ? Mode::kUpper : (initial_ <= lower_ ? Mode::kLower : Mode::kFree));
+  }
+
+  // Takes a limit when the state has reached it and the input pushes outward; releases it
+  // when the input turns back. A state that overshot inside the last step is put back on
+  // the limit it crossed.
+  bool UpdateMode(double /*t*/, double* x, const double* y) override {
+    double& state = x[state_index_];
+    double u = y[inputs_[0].slot];
+    Mode before = mode_;
+    if (state >= upper_) {
+      state = upper_;
+      SetMode(u > 0.0 ? Mode::kUpper : Mode::kFree);
+    } else if (state <= lower_) {
+      state = lower_;
+      SetMode(u < 0.0 ? Mode::kLower : Mode::kFree);
+    } else {
+      SetMode(Mode::kFree);
+    }
+    // A projection back onto the limit it reached only removes a step's overshoot; the
+    // derivative changes only with the mode, so only a mode change restarts the solver.
+    return mode_ != before;
+  }
+
+ private:
+  enum class Mode { kFree, kLower, kUpper };
+  double initial_, lower_, upper_;
+  void SetMode(Mode mode) {
+    mode_ = mode;
+    gate_ = mode == Mode::kUpper ? 1.0 : (mode == Mode::kLower ? -1.0 : 0.0);
+  }
+  Mode mode_ = Mode::kFree;
+  double gate_ = 0.0;  // the mode as kernels::GatedRate takes it, which native code reads
+};
+}  // namespace
+
+std::unique_ptr<Block> MakeLimitedIntegratorBlock(BlockBuilder& builder) {
+  builder.AllowKeys({"in", "initial", "lower", "upper"});
+  const Unit& unit = builder.output_unit();
+  double initial = builder.Constant("initial", unit, false, 0.0);
+  double lower = builder.Constant("lower", unit, true, 0.0);
+  double upper = builder.Constant("upper", unit, true, 0.0);
+  if (!(lower < upper))
+    builder.Problem("upper", "the upper limit must be above the lower limit");
+  else if (initial < lower || initial > upper)
+    builder.Problem("initial", "the initial value lies outside [lower, upper]");
+  auto block = std::make_unique<LimitedIntegratorBlock>(initial, lower, upper);
+  Unit in_unit;
+  if (builder.AddInput(*block, "in", false, &in_unit) &&
+      in_unit.dimension * Dimension::Time() != unit.dimension)
+    builder.Problem("in", "integrating " + in_unit.dimension.ToString() + " over time gives " +
+                              (in_unit.dimension * Dimension::Time()).ToString() +
+                              ", but the output is declared " + unit.dimension.ToString());
+  builder.Finish(*block);
+  block->mutable_info().label = "[" + FormatNumber(unit.FromInternal(lower)) + ", " +
+                                FormatNumber(unit.FromInternal(upper)) + "] " + unit.text;
+  return block;
+}
+
+}  // namespace skidflow

@@ -1,0 +1,41 @@
+// Block type "dead_zone". Zero inside ["lower", "upper"], the excess outside it.
+
+#include "blocks/block_types.h"
+
+#include "engine/core/kernels.h"
+#include "engine/expr/code_writer.h"
+
+namespace skidflow {
+
+namespace {
+class DeadZoneBlock : public Block {
+ public:
+  DeadZoneBlock(double lower, double upper) : lower_(lower), upper_(upper) {}
+  void CalcOutput(const EvalContext& c) const override {
+    c.y[output_slot_] = kernels::DeadZone(c.y[inputs_[0].slot], lower_, upper_);
+  }
+  void EmitOutput(CodeWriter& w) const override {
+    w.Statement(w.Y(output_slot_) + " = kernels::DeadZone(" + w.Y(inputs_[0].slot) + ", " +
+                w.Constant(lower_) + ", " + w.Constant(upper_) + ");");
+  }
+
+ private:
+  double lower_, upper_;
+};
+}  // namespace
+
+std::unique_ptr<Block> MakeDeadZoneBlock(BlockBuilder& builder) {
+  builder.AllowKeys({"in", "lower", "upper"});
+  const Unit& unit = builder.output_unit();
+  double lower = builder.Constant("lower", unit, true, 0.0);
+  double upper = builder.Constant("upper", unit, true, 0.0);
+  if (!(lower <= upper)) builder.Problem("upper", "the upper edge must not be below the lower edge");
+  auto block = std::make_unique<DeadZoneBlock>(lower, upper);
+  builder.AddInputLikeOutput(*block, "in", true);
+  builder.Finish(*block);
+  block->mutable_info().label = "dead zone [" + FormatNumber(unit.FromInternal(lower)) + ", " +
+                                FormatNumber(unit.FromInternal(upper)) + "] " + unit.text;
+  return block;
+}
+
+}  // namespace skidflow

@@ -1,0 +1,7 @@
+# skidflow_core: errors, units, JSON reading, the blocks' arithmetic kernels: no project includes.
+skidflow_layer(skidflow_core
+  SOURCES
+    error.cpp
+    units.cpp
+    json_file.cpp
+  DEPENDS nlohmann_json::nlohmann_json)

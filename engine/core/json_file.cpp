@@ -1,0 +1,201 @@
+#include "engine/core/json_file.h"
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace skidflow {
+
+namespace {
+
+std::string LineColumn(const std::string& text, std::size_t byte) {
+  std::size_t line = 1, column = 1;
+  for (std::size_t i = 0; i + 1 < byte && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+// Tracks where the parser is, to name a duplicate key by its JSON pointer.
+struct Frame {
+  bool is_object;
+  std::set<std::string> keys;
+  std::string key;
+  std::size_t index = 0;
+};
+
+std::string PathOf(const std::vector<Frame>& frames) {
+  std::string path;
+  for (std::size_t i = 0; i + 1 < frames.size(); ++i) {
+    const Frame& f = frames[i];
+    path = f.is_object ? PointerTo(path, f.key) : PointerTo(path, f.index);
+  }
+  return path;
+}
+
+void Advance(std::vector<Frame>& frames) {
+  if (!frames.empty() && !frames.back().is_object) ++frames.back().index;
+}
+
+}  // namespace
+
+std::string PathRelativeTo(const std::string& file, const std::string& path) {
+  std::filesystem::path p(path);
+  if (p.is_absolute()) return path;
+  return (std::filesystem::path(file).parent_path() / p).lexically_normal().string();
+}
+
+std::string PointerTo(const std::string& pointer, const std::string& key) {
+  std::string escaped;
+  for (char c : key) {
+    if (c == '~') escaped += "~0";
+    else if (c == '/') escaped += "~1";
+    else escaped += c;
+  }
+  return pointer + "/" + escaped;
+}
+
+std::string PointerTo(const std::string& pointer, std::size_t index) {
+  return pointer + "/" + std::to_string(index);
+}
+
+Json ParseJsonText(const std::string& text, const std::string& name) {
+  std::vector<Frame> frames;
+  std::vector<std::string> duplicates;
+  auto callback = [&](int /*depth*/, Json::parse_event_t event, Json& parsed) {
+    using E = Json::parse_event_t;
+    switch (event) {
+      case E::object_start: frames.push_back(Frame{true, {}, "", 0}); break;
+      case E::array_start: frames.push_back(Frame{false, {}, "", 0}); break;
+      case E::key: {
+        Frame& f = frames.back();
+        f.key = parsed.get<std::string>();
+        if (!f.keys.insert(f.key).second) {
+          frames.push_back(Frame{true, {}, "", 0});  // so PathOf includes the key itself
+          duplicates.push_back(PathOf(frames));
+          frames.pop_back();
+        }
+        break;
+      }
+      case E::object_end:
+      case E::array_end:
+        frames.pop_back();
+        Advance(frames);
+        break;
+      case E::value: Advance(frames); break;
+    }
+    return true;
+  };
+  Json result;
+  try {
+    result = Json::parse(text, callback);
+  } catch (const Json::parse_error& e) {
+    std::string detail = e.what();
+    std::size_t colon = detail.find(": ");
+    if (colon != std::string::npos) detail = detail.substr(colon + 2);
+    throw InputError({Problem{Location{name, LineColumn(text, e.byte), "", ""},
+                              "JSON syntax error: " + detail}});
+  }
+  if (!duplicates.empty()) {
+    Diagnostics d;
+    for (const std::string& path : duplicates)
+      d.Add(Location{name, path, "", ""}, "key given twice; only one may be kept, so say it once");
+    d.ThrowIfAny();
+  }
+  return result;
+}
+
+Json LoadJsonFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError({Problem{Location{path, "", "", ""}, "cannot open the file"}});
+  std::ostringstream content;
+  content << in.rdbuf();
+  return ParseJsonText(content.str(), path);
+}
+
+ObjectReader::ObjectReader(const Json& object, Location where, Diagnostics& diagnostics)
+    : object_(object), where_(std::move(where)), diagnostics_(diagnostics) {
+  if (!object_.is_object()) {
+    diagnostics_.Add(where_, "expected a JSON object, got " + std::string(object_.type_name()));
+    ok_ = false;
+  }
+}
+
+bool ObjectReader::Has(const std::string& key) const {
+  return object_.is_object() && object_.contains(key);
+}
+
+const Json* ObjectReader::Get(const std::string& key) const {
+  if (!Has(key)) return nullptr;
+  return &object_.at(key);
+}
+
+Location ObjectReader::At(const std::string& key) const {
+  Location l = where_;
+  l.pointer = PointerTo(where_.pointer, key);
+  return l;
+}
+
+void ObjectReader::Problem(const std::string& key, const std::string& message) {
+  diagnostics_.Add(key.empty() ? where_ : At(key), message);
+  ok_ = false;
+}
+
+const Json* ObjectReader::Require(const std::string& key) {
+  if (!object_.is_object()) return nullptr;
+  if (!Has(key)) {
+    Problem("", "missing required key '" + key + "'");
+    return nullptr;
+  }
+  return &object_.at(key);
+}
+
+std::string ObjectReader::RequireString(const std::string& key) {
+  const Json* value = Require(key);
+  if (value == nullptr) return "";
+  if (!value->is_string()) {
+    Problem(key, "expected a string, got " + std::string(value->type_name()));
+    return "";
+  }
+  return value->get<std::string>();
+}
+
+std::string ObjectReader::OptionalString(const std::string& key, const std::string& fallback) {
+  const Json* value = Get(key);
+  if (value == nullptr) return fallback;
+  if (!value->is_string()) {
+    Problem(key, "expected a string, got " + std::string(value->type_name()));
+    return fallback;
+  }
+  return value->get<std::string>();
+}
+
+double ObjectReader::OptionalNumber(const std::string& key, double fallback) {
+  const Json* value = Get(key);
+  if (value == nullptr) return fallback;
+  if (!value->is_number()) {
+    Problem(key, "expected a number, got " + std::string(value->type_name()));
+    return fallback;
+  }
+  return value->get<double>();
+}
+
+void ObjectReader::AllowOnly(const std::vector<std::string>& allowed) {
+  if (!object_.is_object()) return;
+  for (auto it = object_.begin(); it != object_.end(); ++it) {
+    bool known = false;
+    for (const std::string& a : allowed) known = known || a == it.key();
+    if (known) continue;
+    std::string list;
+    for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
+    Problem(it.key(), "unknown key '" + it.key() + "' (allowed here: " + list + ")");
+  }
+}
+
+}  // namespace skidflow

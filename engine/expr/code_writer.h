@@ -1,0 +1,49 @@
+// Writing a model as C++ source: the statements each block emits for its output and its
+// derivative, with the model's numbers held apart in a constant array `k` and the blocks'
+// modes read through pointers `m`. The source thus depends on the diagrams' structure only, so
+// one compiled library serves every parameter set of a study (engine/run/native_evaluation.h).
+//
+// The generated function: void skidflow_evaluate(double t, const double* x, double* xdot,
+//   double* y, const double* k, const double* const* m)
+// with the model's signal array y and state vector x, as Model::Evaluate.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/expr/expression.h"
+
+namespace skidflow {
+
+class CodeWriter {
+ public:
+  // References to the evaluation's arrays.
+  static std::string Y(int slot) { return "y[" + std::to_string(slot) + "]"; }
+  static std::string X(int index) { return "x[" + std::to_string(index) + "]"; }
+  static std::string Xdot(int index) { return "xdot[" + std::to_string(index) + "]"; }
+  static std::string Time() { return "t"; }
+  // A number of the model: appended to the constant array; returns "k[i]".
+  std::string Constant(double value);
+  // A run of numbers (a table): appended to the constant array; returns "(k + i)".
+  std::string Array(const std::vector<double>& values);
+  // A block's mode, a double the block keeps up to date between steps; returns "(*m[i])".
+  std::string Mode(const double* mode);
+  // The C++ text of a resolved and folded expression, computing exactly what
+  // ExpressionProgram computes (engine/expr/expression_program.cpp), operation for operation.
+  std::string Expression(const ExprNode& node);
+
+  // A statement of the evaluation, with the block it belongs to for readers of the source.
+  void Statement(const std::string& statement);
+  void Comment(const std::string& text);
+
+  const std::string& body() const { return body_; }
+  const std::vector<double>& constants() const { return constants_; }
+  const std::vector<const double*>& modes() const { return modes_; }
+
+ private:
+  std::string body_;
+  std::vector<double> constants_;
+  std::vector<const double*> modes_;
+};
+
+}  // namespace skidflow

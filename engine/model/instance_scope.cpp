@@ -1,0 +1,254 @@
+#include "engine/model/instance_scope.h"
+
+#include <cmath>
+
+namespace skidflow {
+
+double ConvertOverride(const Json& value, const Unit& target, std::string* problem) {
+  if (value.is_number()) return target.ToInternal(value.get<double>());
+  try {
+    Unit unit = ParseUnit(value.at("unit").get<std::string>());
+    if (unit.dimension != target.dimension) {
+      *problem = "the value's unit " + unit.text + " (" + unit.dimension.ToString() +
+                 ") does not fit the declared " + target.text + " (" + target.dimension.ToString() + ")";
+      return 0.0;
+    }
+    return unit.ToInternal(value.at("value").get<double>());
+  } catch (const std::invalid_argument& e) {
+    *problem = e.what();
+    return 0.0;
+  }
+}
+
+InstanceScope::InstanceScope(const ModuleInstance& module, std::shared_ptr<const Diagram> diagram)
+    : module_(module), diagram_(std::move(diagram)) {
+  for (const auto& [local, global] : module_.bind) bind_[local] = global;
+  for (const SignalDecl& s : diagram_->inputs) local_signals_.insert(s.name);
+  for (const BlockDecl& b : diagram_->blocks) local_signals_.insert(b.out);
+  for (const ParameterDecl& p : diagram_->parameters) {
+    ParameterState& state = parameters_[p.name];
+    state.decl = &p;
+    state.value = p.value;
+    state.where = p.where;
+  }
+}
+
+std::string InstanceScope::GlobalName(const std::string& local) const {
+  auto it = bind_.find(local);
+  if (it != bind_.end()) return it->second;
+  if (diagram_->FindInput(local) || diagram_->FindOutput(local) || module_.name.empty()) return local;
+  return module_.name + "." + local;
+}
+
+void InstanceScope::BindInterface(Diagnostics& diagnostics) {
+  for (const auto& [local, global] : module_.bind) {
+    Location at = module_.where;
+    at.pointer += "/bind/" + local;
+    if (!diagram_->FindInput(local) && !diagram_->FindOutput(local))
+      diagnostics.Add(at, "'" + local + "' is not an interface signal of diagram " + diagram_->name);
+    if (global.empty() || global.find('.') != std::string::npos)
+      diagnostics.Add(at, "'" + global + "' is not a global signal name (no dots: those are instance-internal)");
+  }
+}
+
+void InstanceScope::DeclareProducedSignals(SignalTable& signals, Diagnostics& diagnostics) {
+  for (const BlockDecl& b : diagram_->blocks) {
+    Location at = b.where;
+    at.pointer += "/out";
+    if (diagram_->FindInput(b.out)) {
+      diagnostics.Add(at, "'" + b.out + "' is an input of the diagram; a block may not write it");
+      continue;
+    }
+    const SignalDecl* output = diagram_->FindOutput(b.out);
+    SignalInfo info;
+    info.name = GlobalName(b.out);
+    info.instance = module_.name;
+    info.interface = output != nullptr;
+    if (output != nullptr) {
+      info.unit = output->unit;
+      info.description = output->description;
+      if (b.unit && b.unit->dimension != output->unit.dimension)
+        diagnostics.Add(at, "the block declares " + b.unit->text + " (" + b.unit->dimension.ToString() +
+                                ") but the interface declares " + b.out + " as " + output->unit.text +
+                                " (" + output->unit.dimension.ToString() + ")");
+    } else if (b.unit) {
+      info.unit = *b.unit;
+    } else {
+      Location u = b.where;
+      diagnostics.Add(u, "block output '" + b.out + "' needs a \"unit\" (it is not an interface output)");
+      continue;
+    }
+    signals.AddProduced(info, b.where, diagnostics);
+  }
+  for (const SignalDecl& o : diagram_->outputs) {
+    bool produced = false;
+    for (const BlockDecl& b : diagram_->blocks) produced = produced || b.out == o.name;
+    if (!produced) diagnostics.Add(o.where, "interface output '" + o.name + "' is produced by no block of the diagram");
+  }
+}
+
+void InstanceScope::ConnectInputs(SignalTable& signals, bool open_inputs, Diagnostics& diagnostics) {
+  for (const SignalDecl& in : diagram_->inputs) {
+    std::string global = GlobalName(in.name);
+    int slot = signals.Find(global);
+    if (slot < 0) {
+      if (open_inputs) {
+        SignalInfo info;
+        info.name = global;
+        info.unit = in.unit;
+        info.description = in.description;
+        info.interface = true;
+        signals.AddExternal(info);
+        continue;
+      }
+      Location at = module_.where;
+      if (at.pointer.empty()) at = in.where;
+      diagnostics.Add(at, "input '" + in.name + "'" +
+                              (global != in.name ? " (bound to '" + global + "')" : "") +
+                              (module_.name.empty() ? "" : " of instance " + module_.name) +
+                              " is produced by nothing: add a module that outputs it, or bind it to a signal that exists");
+      continue;
+    }
+    const SignalInfo& producer = signals.at(slot);
+    if (producer.unit.dimension != in.unit.dimension)
+      diagnostics.Add(in.where, "input '" + in.name + "' of instance " + module_.name + " is declared " +
+                                    in.unit.text + " (" + in.unit.dimension.ToString() + ") but its producer gives " +
+                                    producer.unit.text + " (" + producer.unit.dimension.ToString() + ")");
+  }
+}
+
+void InstanceScope::Override(const std::string& name, const ValueOverride& value, Diagnostics& diagnostics) {
+  auto it = parameters_.find(name);
+  if (it == parameters_.end()) {
+    diagnostics.Add(value.where, "diagram " + diagram_->name + " (instance " + module_.name +
+                                     ") has no parameter '" + name + "'");
+    return;
+  }
+  it->second.value = value.value;
+  it->second.where = value.where;
+  it->second.overridden = true;
+}
+
+void InstanceScope::ApplyModuleOverrides(Diagnostics& diagnostics) {
+  for (const auto& m : module_.parameters) Override(m.name, m, diagnostics);
+}
+
+void InstanceScope::ResolveParameters(Diagnostics& diagnostics) {
+  for (auto& [name, state] : parameters_) {
+    std::vector<std::string> chain;
+    Resolve(name, chain, diagnostics);
+  }
+}
+
+bool InstanceScope::Resolve(const std::string& name, std::vector<std::string>& chain, Diagnostics& diagnostics) {
+  ParameterState& p = parameters_.at(name);
+  if (p.resolved) return true;
+  if (p.failed) return false;
+  if (p.resolving) {
+    std::string circle;
+    for (const std::string& c : chain) circle += c + " -> ";
+    diagnostics.Add(p.where, "parameters refer to each other in a circle: " + circle + name);
+    p.failed = true;
+    return false;
+  }
+  const Unit& unit = p.decl->unit;
+  std::string problem;
+  if (p.value.is_number() || p.value.is_object()) {
+    p.internal = ConvertOverride(p.value, unit, &problem);
+  } else {
+    p.resolving = true;
+    chain.push_back(name);
+    try {
+      Expression expr(p.value.get<std::string>());
+      bool dependencies_ok = true;
+      std::vector<std::string> unknown = expr.Resolve([&](const std::string& n) -> std::optional<Expression::Binding> {
+        if (!parameters_.count(n)) return std::nullopt;
+        if (!Resolve(n, chain, diagnostics)) {
+          dependencies_ok = false;
+          return Expression::Binding{false, 0.0, -1, parameters_.at(n).decl->unit.dimension};
+        }
+        return Expression::Binding{false, parameters_.at(n).internal, -1, parameters_.at(n).decl->unit.dimension};
+      });
+      if (!unknown.empty()) problem = "'" + unknown.front() + "' is not a parameter of this diagram";
+      else if (dependencies_ok) {
+        DimensionInfo d = expr.InferDimension();
+        if (!d.any && d.dimension != unit.dimension)
+          problem = "'" + expr.text() + "' has dimension " + d.dimension.ToString() + " but the parameter is declared " +
+                    unit.text + " (" + unit.dimension.ToString() + ")";
+        else
+          p.internal = expr.ConstantValue();
+      } else {
+        problem = "depends on a parameter that could not be resolved";
+      }
+    } catch (const ExpressionSyntaxError& e) {
+      problem = e.what();
+    } catch (const DimensionError& e) {
+      problem = e.what();
+    }
+    chain.pop_back();
+    p.resolving = false;
+  }
+  if (problem.empty() && !std::isfinite(p.internal)) problem = "the value is not finite";
+  if (!problem.empty()) {
+    if (!p.failed) {
+      Location at = p.where;
+      if (!p.overridden) at.pointer += "/value";
+      diagnostics.Add(at, "parameter " + name + ": " + problem);
+    }
+    p.failed = true;
+    return false;
+  }
+  p.resolved = true;
+  return true;
+}
+
+std::optional<Expression::Binding> InstanceScope::ParameterBinding(const std::string& name) const {
+  auto it = parameters_.find(name);
+  if (it == parameters_.end()) return std::nullopt;
+  return Expression::Binding{false, it->second.internal, -1, it->second.decl->unit.dimension};
+}
+
+int InstanceScope::SignalSlot(const std::string& local, const SignalTable& signals) const {
+  if (!local_signals_.count(local)) return -1;
+  return signals.Find(GlobalName(local));
+}
+
+std::string InstanceScope::WhatIsKnown() const {
+  return "it is not a parameter, an interface input or a block output of diagram " + diagram_->name;
+}
+
+double InstanceScope::EvaluateConstant(const std::string& text, const Dimension& expected, std::string* problem) const {
+  try {
+    Expression expr(text);
+    std::vector<std::string> unknown = expr.Resolve([&](const std::string& n) { return ParameterBinding(n); });
+    if (!unknown.empty()) {
+      const std::string& n = unknown.front();
+      *problem = local_signals_.count(n) ? "'" + n + "' is a signal, but this field takes a constant (numbers and parameters)"
+                                         : "unknown name '" + n + "': " + WhatIsKnown();
+      return 0.0;
+    }
+    DimensionInfo d = expr.InferDimension();
+    if (!d.any && d.dimension != expected) {
+      *problem = "'" + text + "' has dimension " + d.dimension.ToString() + " but " + expected.ToString() + " is needed";
+      return 0.0;
+    }
+    return expr.ConstantValue();
+  } catch (const std::invalid_argument& e) {  // syntax and dimension errors
+    *problem = e.what();
+    return 0.0;
+  }
+}
+
+InstanceInfo InstanceScope::Info() const {
+  InstanceInfo info;
+  info.name = module_.name;
+  info.diagram_path = diagram_->path;
+  info.diagram_name = diagram_->name;
+  info.title = diagram_->title;
+  info.source = diagram_->source;
+  for (const SignalDecl& s : diagram_->inputs) info.inputs.push_back(GlobalName(s.name));
+  for (const SignalDecl& s : diagram_->outputs) info.outputs.push_back(GlobalName(s.name));
+  return info;
+}
+
+}  // namespace skidflow

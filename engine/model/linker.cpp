@@ -1,0 +1,359 @@
+#include "engine/model/linker.h"
+
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "blocks/registry.h"
+#include "engine/spec/diagram.h"
+#include "engine/model/instance_scope.h"
+#include "engine/model/scheduler.h"
+#include "engine/model/signal_table.h"
+
+namespace skidflow {
+
+namespace {
+
+// Implements BlockBuilder for one block declaration of one instance.
+class BuilderImpl : public BlockBuilder {
+ public:
+  BuilderImpl(const BlockDecl& decl, const InstanceScope& scope, SignalTable& signals,
+              Diagnostics& diagnostics, int output_slot)
+      : decl_(decl), scope_(scope), signals_(signals), diagnostics_(diagnostics),
+        reader_(decl.json, decl.where, diagnostics), output_slot_(output_slot) {}
+
+  ObjectReader& reader() override { return reader_; }
+
+  void AllowKeys(const std::vector<std::string>& type_keys) override {
+    std::vector<std::string> keys = CommonBlockKeys();
+    keys.insert(keys.end(), type_keys.begin(), type_keys.end());
+    reader_.AllowOnly(keys);
+  }
+
+  const Unit& output_unit() const override { return signals_.at(output_slot_).unit; }
+
+  bool AddInput(Block& block, const std::string& key, bool feedthrough, Unit* unit) override {
+    const Json* value = reader_.Require(key);
+    if (value == nullptr) return false;
+    if (!value->is_string()) {
+      Problem(key, "expected a signal name");
+      return false;
+    }
+    return AddNamedInput(block, key, value->get<std::string>(), feedthrough, unit);
+  }
+
+  bool AddInputAt(Block& block, const std::string& key, std::size_t index, bool feedthrough,
+                  Unit* unit) override {
+    const Json* list = reader_.Require(key);
+    std::string at = key + "/" + std::to_string(index);
+    if (list == nullptr || !list->is_array() || index >= list->size() || !(*list)[index].is_string()) {
+      Problem(at, "expected a signal name");
+      return false;
+    }
+    return AddNamedInput(block, at, (*list)[index].get<std::string>(), feedthrough, unit);
+  }
+
+  std::unique_ptr<Expression> CompileExpression(Block& block, const std::string& key) override {
+    const Json* value = reader_.Require(key);
+    if (value == nullptr) return nullptr;
+    if (!value->is_string()) {
+      Problem(key, "expected an expression (a string)");
+      return nullptr;
+    }
+    std::unique_ptr<Expression> expr;
+    try {
+      expr = std::make_unique<Expression>(value->get<std::string>());
+    } catch (const ExpressionSyntaxError& e) {
+      Problem(key, e.what());
+      return nullptr;
+    }
+    std::vector<std::string> unknown = expr->Resolve([&](const std::string& name) {
+      std::optional<Expression::Binding> b = scope_.ParameterBinding(name);
+      if (b) return b;
+      int slot = scope_.SignalSlot(name, signals_);
+      if (slot < 0) return std::optional<Expression::Binding>();
+      AddSlot(block, slot, true);
+      Expression::Binding s;
+      s.is_signal = true;
+      s.slot = slot;
+      s.dimension = signals_.at(slot).unit.dimension;
+      return std::optional<Expression::Binding>(s);
+    });
+    for (const std::string& name : unknown)
+      Problem(key, "unknown name '" + name + "' in '" + expr->text() + "': " + scope_.WhatIsKnown());
+    if (!unknown.empty()) return nullptr;
+    if (decl_.unchecked.empty()) {
+      try {
+        DimensionInfo d = expr->InferDimension();
+        const Unit& out = output_unit();
+        if (!d.any && d.dimension != out.dimension) {
+          Problem(key, "'" + expr->text() + "' has dimension " + d.dimension.ToString() +
+                           " but its output " + decl_.out + " is declared " + out.text + " (" +
+                           out.dimension.ToString() + ")");
+          return nullptr;
+        }
+      } catch (const DimensionError& e) {
+        Problem(key, e.what());
+        return nullptr;
+      }
+    }
+    expr->FoldConstants();
+    return expr;
+  }
+
+  double Constant(const std::string& key, const Unit& number_unit, bool required,
+                  double fallback) override {
+    const Json* value = reader_.Get(key);
+    if (value == nullptr) {
+      if (required) reader_.Require(key);
+      return fallback;
+    }
+    if (value->is_number()) return number_unit.ToInternal(value->get<double>());
+    if (!value->is_string()) {
+      Problem(key, "expected a number (in " + number_unit.text + ") or an expression of parameters");
+      return fallback;
+    }
+    std::string problem;
+    double v = scope_.EvaluateConstant(value->get<std::string>(), number_unit.dimension, &problem);
+    if (!problem.empty()) {
+      Problem(key, problem);
+      return fallback;
+    }
+    return v;
+  }
+
+  Unit UnitAt(const std::string& key, const Json& value) override {
+    if (!value.is_string()) {
+      Problem(key, "expected a unit string");
+      return Unit{};
+    }
+    try {
+      return ParseUnit(value.get<std::string>());
+    } catch (const std::invalid_argument& e) {
+      Problem(key, e.what());
+      return Unit{};
+    }
+  }
+
+  void Problem(const std::string& key, const std::string& message) override {
+    Location at = decl_.where;
+    if (!key.empty()) at.pointer += "/" + key;
+    diagnostics_.Add(at, message);
+  }
+
+  void Finish(Block& block) override {
+    BlockInfo info;
+    info.id = decl_.id;
+    info.eq = decl_.eq;
+    info.type = decl_.type;
+    info.instance = scope_.instance();
+    info.output = signals_.at(output_slot_).name;
+    info.provenance = decl_.provenance;
+    info.reason = decl_.reason;
+    info.unchecked = decl_.unchecked;
+    info.where = decl_.where;
+    SetInfo(block, info);
+    SetOutput(block, output_slot_);
+  }
+
+ private:
+  bool AddNamedInput(Block& block, const std::string& key, const std::string& name,
+                     bool feedthrough, Unit* unit) {
+    if (scope_.ParameterBinding(name)) {
+      Problem(key, "'" + name + "' is a parameter, but a signal is needed here");
+      return false;
+    }
+    int slot = scope_.SignalSlot(name, signals_);
+    if (slot < 0) {
+      Problem(key, "unknown signal '" + name + "': " + scope_.WhatIsKnown());
+      return false;
+    }
+    AddSlot(block, slot, feedthrough);
+    if (unit) *unit = signals_.at(slot).unit;
+    return true;
+  }
+
+  void AddSlot(Block& block, int slot, bool feedthrough) {
+    for (const Block::Input& in : block.inputs())
+      if (in.slot == slot) return;
+    AppendInput(block, Block::Input{signals_.at(slot).name, slot, feedthrough});
+  }
+
+  const BlockDecl& decl_;
+  const InstanceScope& scope_;
+  SignalTable& signals_;
+  Diagnostics& diagnostics_;
+  ObjectReader reader_;
+  int output_slot_;
+};
+
+}  // namespace
+
+class Linker {
+ public:
+  Linker(const Case& c, const LinkOptions& options) : case_(c), options_(options) {}
+
+  Model Run() {
+    LoadDiagrams();
+    diagnostics_.ThrowIfAny();
+    for (std::size_t i = 0; i < case_.modules.size(); ++i)
+      scopes_.push_back(std::make_unique<InstanceScope>(case_.modules[i], diagrams_[i]));
+    for (auto& scope : scopes_) scope->BindInterface(diagnostics_);
+    for (auto& scope : scopes_) scope->DeclareProducedSignals(signals_, diagnostics_);
+    for (auto& scope : scopes_) scope->ConnectInputs(signals_, options_.open_inputs, diagnostics_);
+    for (auto& scope : scopes_) scope->ApplyModuleOverrides(diagnostics_);
+    ApplyOverrides();
+    for (auto& scope : scopes_) scope->ResolveParameters(diagnostics_);
+    diagnostics_.ThrowIfAny();
+    BuildBlocks();
+    diagnostics_.ThrowIfAny();
+    Schedule();
+    ApplyInitialValues();
+    diagnostics_.ThrowIfAny();
+    Describe();
+    model_.y_.assign(model_.signals_.size(), 0.0);
+    return std::move(model_);
+  }
+
+ private:
+  void LoadDiagrams() {
+    std::map<std::string, std::shared_ptr<const Diagram>> cache;
+    for (const ModuleInstance& m : case_.modules) {
+      auto it = cache.find(m.diagram_path);
+      if (it == cache.end()) {
+        try {
+          it = cache.emplace(m.diagram_path, std::make_shared<const Diagram>(LoadDiagram(m.diagram_path))).first;
+        } catch (const InputError& e) {
+          for (const Problem& p : e.problems()) diagnostics_.Add(p.where, p.message);
+          diagrams_.push_back(nullptr);
+          continue;
+        }
+      }
+      diagrams_.push_back(it->second);
+    }
+  }
+
+  void ApplyOverrides() {
+    auto apply = [&](const ValueOverride& o) {
+      std::size_t dot = o.name.find('.');
+      if (dot != std::string::npos) {
+        std::string instance = o.name.substr(0, dot);
+        for (auto& scope : scopes_)
+          if (scope->instance() == instance) {
+            scope->Override(o.name.substr(dot + 1), o, diagnostics_);
+            return;
+          }
+        diagnostics_.Add(o.where, "no module instance '" + instance + "' for parameter '" + o.name + "'");
+        return;
+      }
+      std::vector<InstanceScope*> having;
+      for (auto& scope : scopes_)
+        if (scope->HasParameter(o.name)) having.push_back(scope.get());
+      if (having.size() == 1) {
+        having[0]->Override(o.name, o, diagnostics_);
+      } else if (having.empty()) {
+        diagnostics_.Add(o.where, "no module has a parameter '" + o.name + "'");
+      } else {
+        std::string list;
+        for (InstanceScope* s : having) list += (list.empty() ? "" : ", ") + s->instance() + "." + o.name;
+        diagnostics_.Add(o.where, "'" + o.name + "' is ambiguous: say which of " + list);
+      }
+    };
+    for (const ValueOverride& o : case_.parameters) apply(o);
+    for (const ValueOverride& o : options_.overrides) apply(o);
+  }
+
+  void BuildBlocks() {
+    for (auto& scope : scopes_) {
+      const Diagram& diagram = scope->diagram();
+      for (const BlockDecl& decl : diagram.blocks) {
+        BlockFactory factory = FindBlockType(decl.type);
+        if (factory == nullptr) {
+          std::string list;
+          for (const std::string& n : BlockTypeNames()) list += (list.empty() ? "" : ", ") + n;
+          diagnostics_.Add(Location{decl.where.file, decl.where.pointer + "/type", decl.id, decl.eq},
+                           "unknown block type '" + decl.type + "' (known: " + list + ")");
+          continue;
+        }
+        int slot = signals_.Find(scope->GlobalName(decl.out));
+        BuilderImpl builder(decl, *scope, signals_, diagnostics_, slot);
+        std::unique_ptr<Block> block = factory(builder);
+        if (block) {
+          signals_.SetProducer(slot, static_cast<int>(built_.size()));
+          built_.push_back(std::move(block));
+        }
+      }
+    }
+  }
+
+  void Schedule() {
+    std::vector<int> producer(signals_.size(), -1);
+    for (std::size_t i = 0; i < built_.size(); ++i) producer[built_[i]->output_slot()] = static_cast<int>(i);
+    std::vector<int> order;
+    try {
+      order = ScheduleBlocks(built_, producer);
+    } catch (const InputError& e) {
+      for (const Problem& p : e.problems()) diagnostics_.Add(p.where, p.message);
+      return;
+    }
+    int state = 0;
+    for (int index : order) {
+      std::unique_ptr<Block>& b = built_[index];
+      if (b->num_states() > 0) {
+        b->set_state_index(state);
+        state += b->num_states();
+      }
+      model_.blocks_.push_back(std::move(b));
+    }
+    model_.num_states_ = state;
+    for (std::size_t i = 0; i < model_.blocks_.size(); ++i) {
+      Block* b = model_.blocks_[i].get();
+      if (b->num_states() > 0) model_.stateful_.push_back(b);
+      if (b->has_modes()) model_.moded_.push_back(b);
+      if (b->has_breakpoints()) model_.timed_.push_back(b);
+      if (b->num_roots() > 0) {
+        model_.rooted_.push_back(b);
+        model_.num_roots_ += b->num_roots();
+      }
+    }
+    model_.signals_ = signals_.Release();
+    for (std::size_t i = 0; i < model_.blocks_.size(); ++i)
+      model_.signals_[model_.blocks_[i]->output_slot()].producer = static_cast<int>(i);
+  }
+
+  void ApplyInitialValues() {
+    for (const ValueOverride& o : case_.initial) {
+      int slot = model_.FindSignal(o.name);
+      if (slot < 0) {
+        diagnostics_.Add(o.where, "no signal '" + o.name + "' to set an initial value for");
+        continue;
+      }
+      const SignalInfo& s = model_.signals_[slot];
+      std::string problem;
+      double v = ConvertOverride(o.value, s.unit, &problem);
+      Block* b = s.producer >= 0 ? model_.blocks_[s.producer].get() : nullptr;
+      if (!problem.empty()) diagnostics_.Add(o.where, problem);
+      else if (b == nullptr || !b->SetInitialValue(v))
+        diagnostics_.Add(o.where, "signal '" + o.name + "' is not the output of an integrator or lag, so it has no initial value");
+    }
+  }
+
+  void Describe() {
+    for (auto& scope : scopes_) model_.instances_.push_back(scope->Info());
+  }
+
+  const Case& case_;
+  const LinkOptions& options_;
+  Diagnostics diagnostics_;
+  std::vector<std::shared_ptr<const Diagram>> diagrams_;
+  std::vector<std::unique_ptr<InstanceScope>> scopes_;
+  SignalTable signals_;
+  std::vector<std::unique_ptr<Block>> built_;
+  Model model_;
+};
+
+Model Link(const Case& the_case, const LinkOptions& options) {
+  return Linker(the_case, options).Run();
+}
+
+}  // namespace skidflow

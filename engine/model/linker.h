@@ -1,0 +1,27 @@
+// Link: from a case (and the diagrams it names) to one flat, scheduled Model.
+//
+// Every name is resolved to one slot; every signal has exactly one producer; every input is
+// produced somewhere; parameters are resolved, converted to internal units and folded into
+// the expressions; every equation block is dimensionally checked; the blocks are put in
+// topological order. All problems found are reported together, each with its file, JSON
+// pointer, block and equation.
+#pragma once
+
+#include <vector>
+
+#include "engine/spec/case.h"
+#include "engine/model/model.h"
+
+namespace skidflow {
+
+struct LinkOptions {
+  // Interface inputs that nothing produces become external signals held at 0 (for drawing
+  // a diagram alone and for testing one module's equations), instead of an error.
+  bool open_inputs = false;
+  // Parameter overrides from the command line, applied after the case's own.
+  std::vector<ValueOverride> overrides;
+};
+
+Model Link(const Case& the_case, const LinkOptions& options = {});
+
+}  // namespace skidflow

@@ -1,0 +1,7 @@
+# skidflow_report: outputs: CSV, summary, DOT drawing.
+skidflow_layer(skidflow_report
+  SOURCES
+    output_files.cpp
+    summary.cpp
+    dot_export.cpp
+  DEPENDS skidflow_run)

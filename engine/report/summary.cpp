@@ -1,0 +1,82 @@
+#include "engine/report/summary.h"
+
+namespace skidflow {
+
+Json RunSummaryJson(const Model& model, const Case& the_case, const RunResult& result) {
+  Json s;
+  s["case"] = the_case.name;
+  s["solver"] = the_case.run.solver;
+  s["t_final_s"] = result.t_final;
+  s["stop_reason"] = result.stop_reason;
+  s["steps"] = result.stats.steps;
+  s["rejected_steps"] = result.stats.rejected;
+  s["derivative_evaluations"] = result.stats.evaluations;
+  s["output_evaluations"] = result.output_evaluations;
+  s["jacobians"] = result.stats.jacobians;
+  s["factorizations"] = result.stats.factorizations;
+  s["newton_iterations"] = result.stats.newton_iterations;
+  s["mode_changes"] = result.mode_changes;
+  s["wall_time_s"] = result.wall_seconds;
+  s["evaluation"] = result.evaluation;
+  s["native_build_s"] = result.native_build_seconds;
+  s["trim_iterations"] = result.trim_iterations;
+  s["real_time_factor"] = result.wall_seconds > 0 ? (result.t_final - the_case.run.t_start) / result.wall_seconds : 0.0;
+  Json finals = Json::object();
+  const Recording& r = result.recording;
+  for (std::size_t i = 1; i < r.names.size(); ++i) {
+    int slot = model.FindSignal(r.names[i]);
+    const Unit& u = r.units[i];
+    finals[r.names[i]] = {{"value", u.FromInternal(result.final_signals[slot])}, {"unit", u.text}};
+  }
+  s["final_values"] = finals;
+  Json metrics = Json::object();
+  for (const MetricValue& m : result.metrics)
+    metrics[m.id] = {{"name", m.name}, {"value", m.value}, {"unit", m.unit.text}};
+  s["metrics"] = metrics;
+  return s;
+}
+
+std::string RunSummaryText(const Json& s) {
+  std::string out;
+  out += "case " + s["case"].get<std::string>() + " (" + s["solver"].get<std::string>() + ")\n";
+  out += "  stopped at t = " + FormatNumber(s["t_final_s"].get<double>(), 8) + " s: " +
+         s["stop_reason"].get<std::string>() + "\n";
+  out += "  steps " + std::to_string(s["steps"].get<long>()) + ", rejected " +
+         std::to_string(s["rejected_steps"].get<long>()) + ", derivative evaluations " +
+         std::to_string(s["derivative_evaluations"].get<long>()) + " (+" +
+         std::to_string(s["output_evaluations"].get<long>()) + " for output), mode changes " +
+         std::to_string(s["mode_changes"].get<long>()) + "\n";
+  if (s["jacobians"].get<long>() > 0)
+    out += "  implicit solver: " + std::to_string(s["jacobians"].get<long>()) + " Jacobians, " +
+           std::to_string(s["factorizations"].get<long>()) + " factorizations, " +
+           std::to_string(s["newton_iterations"].get<long>()) + " Newton iterations\n";
+  if (s["trim_iterations"].get<int>() > 0)
+    out += "  started in static equilibrium (trim: " + std::to_string(s["trim_iterations"].get<int>()) + " Newton iterations)\n";
+  out += "  wall time " + FormatNumber(s["wall_time_s"].get<double>(), 4) + " s, real-time factor " +
+         FormatNumber(s["real_time_factor"].get<double>(), 4) + "; evaluation " +
+         s["evaluation"].get<std::string>();
+  if (s["native_build_s"].get<double>() > 0.0)
+    out += " in " + FormatNumber(s["native_build_s"].get<double>(), 3) + " s before the run";
+  out += "\n";
+  if (!s["metrics"].empty()) {
+    out += "  results:\n";
+    for (auto it = s["metrics"].begin(); it != s["metrics"].end(); ++it)
+      out += "    " + it.value()["name"].get<std::string>() + " = " + FormatNumber(it.value()["value"].get<double>(), 6) +
+             " " + it.value()["unit"].get<std::string>() + "\n";
+  }
+  out += "  final values:\n";
+  for (auto it = s["final_values"].begin(); it != s["final_values"].end(); ++it)
+    out += "    " + it.key() + " = " + FormatNumber(it.value()["value"].get<double>(), 8) + " " +
+           it.value()["unit"].get<std::string>() + "\n";
+  return out;
+}
+
+std::string UncheckedBlocksText(const Model& model) {
+  std::string out;
+  for (const auto& b : model.blocks())
+    if (!b->info().unchecked.empty())
+      out += "  " + Model::Describe(*b) + ": " + b->info().unchecked + "\n";
+  return out.empty() ? "" : "blocks not dimensionally checked:\n" + out;
+}
+
+}  // namespace skidflow

@@ -1,0 +1,19 @@
+// The short summary of a run: what the solver did and the final values of the recorded
+// signals, as text for the terminal and as JSON for --summary.
+#pragma once
+
+#include <string>
+
+#include "engine/spec/case.h"
+#include "engine/core/json_file.h"
+#include "engine/model/model.h"
+#include "engine/run/simulation.h"
+
+namespace skidflow {
+
+Json RunSummaryJson(const Model& model, const Case& the_case, const RunResult& result);
+std::string RunSummaryText(const Json& summary);
+// Blocks marked "unchecked", one line each with the reason; "" if none.
+std::string UncheckedBlocksText(const Model& model);
+
+}  // namespace skidflow

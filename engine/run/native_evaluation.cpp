@@ -1,0 +1,200 @@
+#include "engine/run/native_evaluation.h"
+
+#include <dlfcn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "engine/core/error.h"
+#include "engine/model/model.h"
+#include "engine/expr/code_writer.h"
+
+namespace skidflow {
+
+extern const char* const kKernelsSource;  // engine/core/kernels.h, embedded by CMake
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* const kFlags[] = {"-std=c++17", "-O2", "-fPIC", "-shared", "-fno-math-errno",
+                              // no fused multiply-add: the interpreter rounds every product
+                              "-ffp-contract=off"};
+
+std::string Compiler() {
+  const char* env = std::getenv("SKIDFLOW_CXX");
+  return env && *env ? env : SKIDFLOW_CXX_COMPILER;
+}
+
+fs::path CacheDirectory() {
+  if (const char* dir = std::getenv("SKIDFLOW_CACHE_DIR"); dir && *dir) return dir;
+  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) return fs::path(xdg) / "skidflow";
+  if (const char* home = std::getenv("HOME"); home && *home) return fs::path(home) / ".cache" / "skidflow";
+  throw std::runtime_error(
+      "native evaluation: no cache directory (set SKIDFLOW_CACHE_DIR, XDG_CACHE_HOME or HOME)");
+}
+
+// FNV-1a, 64 bits: a stable name for the source (std::hash is not stable across builds).
+std::string Fingerprint(const std::string& text) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (unsigned char ch : text) {
+    h ^= ch;
+    h *= 1099511628211ull;
+  }
+  char out[17];
+  std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(h));
+  return out;
+}
+
+// Runs the compiler without a shell; its messages go to `log`. Returns the exit status.
+int RunCompiler(const std::vector<std::string>& args, const fs::path& log) {
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  pid_t pid = fork();
+  if (pid < 0) return -1;
+  if (pid == 0) {
+    if (std::FILE* f = std::fopen(log.c_str(), "w")) {
+      dup2(fileno(f), STDOUT_FILENO);
+      dup2(fileno(f), STDERR_FILENO);
+    }
+    execvp(argv[0], argv.data());
+    std::fprintf(stderr, "cannot run the compiler '%s'\n", argv[0]);
+    _exit(127);
+  }
+  int status = 0;
+  if (waitpid(pid, &status, 0) < 0) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string ReadText(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct Generated {
+  std::string source;
+  std::vector<double> constants;
+  std::vector<const double*> modes;
+};
+
+Generated Generate(const Model& model) {
+  CodeWriter w;
+  for (const auto& b : model.blocks()) {
+    w.Comment(Model::Describe(*b));
+    b->EmitOutput(w);
+  }
+  for (const auto& b : model.blocks())
+    if (b->num_states() > 0) b->EmitDerivative(w);
+  std::string kernels = kKernelsSource;
+  if (auto at = kernels.find("#pragma once"); at != std::string::npos) kernels.erase(at, 12);
+  Generated g;
+  g.source = "// Native evaluation of a skidflow model, written by engine/run/native_evaluation.cpp.\n"
+             "// One statement per block, in the model's evaluation order; numbers in k[], modes in m[].\n" +
+             kernels +
+             "\nextern \"C\" void skidflow_evaluate(double t, const double* x, double* xdot, double* y,\n"
+             "                                  const double* k, const double* const* m) {\n"
+             "  using namespace skidflow;\n  (void)t; (void)x; (void)xdot; (void)k; (void)m;\n" +
+             w.body() + "}\n";
+  g.constants = w.constants();
+  g.modes = w.modes();
+  return g;
+}
+
+}  // namespace
+
+std::shared_ptr<const NativeModel> NativeModel::Build(const Model& model) {
+  Generated g = Generate(model);
+  std::shared_ptr<NativeModel> native(new NativeModel());
+  native->constants_ = std::move(g.constants);
+  native->modes_ = std::move(g.modes);
+
+  const std::string compiler = Compiler();
+  std::string key = compiler;
+  for (const char* flag : kFlags) key += std::string(" ") + flag;
+  const fs::path dir = CacheDirectory();
+  const std::string name = "model-" + Fingerprint(key + "\n" + g.source);
+  const fs::path library = dir / (name + ".so");
+  native->library_path_ = library.string();
+  std::error_code ec;
+  if (!fs::exists(library, ec)) {
+    fs::create_directories(dir, ec);
+    if (ec) throw std::runtime_error("native evaluation: cannot create the cache directory " +
+                                     dir.string() + ": " + ec.message());
+    // Written under a private name and renamed into place, so that runs in parallel never
+    // load a half-written library.
+    const std::string unique = name + "." + std::to_string(getpid());
+    const fs::path source = dir / (unique + ".cpp"), temporary = dir / (unique + ".so"),
+                   log = dir / (unique + ".log");
+    std::ofstream(source) << g.source;
+    std::vector<std::string> args{compiler};
+    for (const char* flag : kFlags) args.push_back(flag);
+    args.insert(args.end(), {"-o", temporary.string(), source.string()});
+    int status = RunCompiler(args, log);
+    std::string messages = ReadText(log);
+    fs::remove(log, ec);
+    if (status != 0) {
+      fs::remove(temporary, ec);
+      throw std::runtime_error("native evaluation: the compiler '" + compiler + "' failed (status " +
+                               std::to_string(status) + ") on " + source.string() + ":\n" +
+                               messages.substr(0, 4000) +
+                               "(set SKIDFLOW_CXX to another compiler, or evaluate interpreted)");
+    }
+    fs::rename(source, dir / (name + ".cpp"), ec);
+    fs::rename(temporary, library, ec);
+    if (ec) throw std::runtime_error("native evaluation: cannot move the library into " +
+                                     library.string() + ": " + ec.message());
+    native->compiled_now_ = true;
+  }
+  native->handle_ = dlopen(library.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!native->handle_)
+    throw std::runtime_error(std::string("native evaluation: cannot load ") + library.string() +
+                             ": " + dlerror() + " (delete it to have it compiled again)");
+  native->function_ = reinterpret_cast<Function>(dlsym(native->handle_, "skidflow_evaluate"));
+  if (!native->function_)
+    throw std::runtime_error("native evaluation: " + library.string() + " lacks skidflow_evaluate");
+  return native;
+}
+
+NativeModel::~NativeModel() {
+  if (handle_) dlclose(handle_);
+}
+
+namespace {
+bool SameValue(double a, double b) {
+  return a == b || (std::isnan(a) && std::isnan(b));
+}
+}  // namespace
+
+void UseNativeEvaluation(Model& model) {
+  std::shared_ptr<const NativeModel> native = NativeModel::Build(model);
+  const std::size_t n = static_cast<std::size_t>(model.num_states()) + 1;
+  std::vector<double> x(n, 0.0), xdot_interpreted(n, 0.0), xdot_native(n, 0.0);
+  model.InitialState(x.data());
+  model.UseEvaluator(nullptr);
+  model.Evaluate(0.0, x.data(), xdot_interpreted.data());
+  std::vector<double> y_interpreted(model.y(), model.y() + model.num_signals());
+  native->Evaluate(0.0, x.data(), xdot_native.data(), model.mutable_y());
+  for (int i = 0; i < model.num_signals(); ++i)
+    if (!SameValue(model.y()[i], y_interpreted[static_cast<std::size_t>(i)]))
+      throw std::runtime_error("native evaluation: " + model.signals()[static_cast<std::size_t>(i)].name +
+                               " is " + FormatNumber(model.y()[i]) + " native but " +
+                               FormatNumber(y_interpreted[static_cast<std::size_t>(i)]) +
+                               " interpreted at the initial state (" + native->library_path() + ")");
+  for (std::size_t i = 0; i + 1 < n; ++i)
+    if (!SameValue(xdot_native[i], xdot_interpreted[i]))
+      throw std::runtime_error("native evaluation: the derivative of state " + std::to_string(i) +
+                               " differs from the interpreter's at the initial state");
+  model.UseEvaluator(native);
+}
+
+}  // namespace skidflow

@@ -1,0 +1,305 @@
+#include "engine/run/simulation.h"
+
+#include <algorithm>
+#include <bit>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+
+#include "engine/core/error.h"
+#include "engine/model/jacobian_pattern.h"
+#include "engine/run/native_evaluation.h"
+#include "engine/run/trim.h"
+#include "engine/solvers/registry.h"
+
+namespace skidflow {
+
+namespace {
+// IEEE 754 binary64: the exponent field, its lowest bit, the bit above it.
+constexpr std::uint64_t kExponentBits = 0x7ff0000000000000ULL, kExponentOne = 1ULL << 52, kTopBit = 1ULL << 63;
+}  // namespace
+
+class Simulation::System : public OdeSystem {
+ public:
+  explicit System(Model& model) : model_(model), pattern_(FindJacobianPattern(model)) {}
+  int size() const override { return model_.num_states(); }
+  const JacobianPattern* pattern() const override { return &pattern_; }
+  int num_roots() const override { return model_.num_roots(); }
+  // Evaluates the model for the switching functions, and keeps the point: CVODE asks for
+  // them at the end of each step, and the simulation then asks for the derivative there.
+  void Roots(double t, const double* x, double* g) override {
+    const auto n = static_cast<std::size_t>(model_.num_states());
+    scratch_.resize(n + 1);
+    Derivative(t, x, scratch_.data());
+    model_.Roots(t, x, g);
+    root_t_ = t;
+    root_x_.assign(x, x + n);
+    root_point_valid_ = true;
+  }
+  // Checks every evaluation, stages included, so that a NaN is traced to the block and the
+  // stage where it first appears rather than to the state it later spoils.
+  void Derivative(double t, const double* x, double* xdot) override {
+    const int n = model_.num_states();
+    if (RootPointIs(t, x)) {  // CVODE's last switching functions were at this very point
+      std::copy(scratch_.begin(), scratch_.begin() + n, xdot);
+      root_point_valid_ = false;
+      return;
+    }
+    root_point_valid_ = false;
+    model_.Evaluate(t, x, xdot);
+    for (int i = 0; i < n; ++i)
+      if (!std::isfinite(xdot[i])) {
+        std::string why = model_.DiagnoseNonFinite(t, x);
+        throw SimulationError(t, why.empty() ? "a derivative became non-finite" : why);
+      }
+  }
+
+ private:
+  Model& model_;
+  JacobianPattern pattern_;
+  bool RootPointIs(double t, const double* x) const {
+    return root_point_valid_ && t == root_t_ && std::equal(root_x_.begin(), root_x_.end(), x);
+  }
+  std::vector<double> scratch_;  // the derivative at the last switching-function point
+  std::vector<double> root_x_;
+  double root_t_ = 0.0;
+  bool root_point_valid_ = false;  // and the model's signals are still those of that point
+};
+
+Simulation::Simulation(Model& model, const RunSettings& run, const RecordSettings& record,
+                       const std::vector<MetricSpec>& metrics)
+    : model_(model), run_(run), record_(record) {
+  Diagnostics d;
+  if (record_.signals.empty()) {
+    for (int i = 0; i < model_.num_signals(); ++i)
+      if (model_.signals()[i].interface) record_slots_.push_back(i);
+    if (record_slots_.empty())  // a diagram without an interface: everything
+      for (int i = 0; i < model_.num_signals(); ++i) record_slots_.push_back(i);
+  } else {
+    for (std::size_t i = 0; i < record_.signals.size(); ++i) {
+      int slot = model_.FindSignal(record_.signals[i]);
+      Location at = record_.where;
+      at.pointer += "/signals/" + std::to_string(i);
+      if (slot < 0) d.Add(at, "no signal '" + record_.signals[i] + "' to record");
+      else record_slots_.push_back(slot);
+    }
+  }
+  if (!run_.stop.empty()) {
+    try {
+      Expression expr(run_.stop);
+      std::vector<std::string> unknown = expr.Resolve([&](const std::string& name) { return model_.BindSignal(name); });
+      for (const std::string& n : unknown) d.Add(run_.stop_where, "the stop condition names '" + n + "', which is no signal of the case");
+      if (unknown.empty()) {
+        DimensionInfo dim = expr.InferDimension();
+        if (!dim.any && !dim.dimension.dimensionless())
+          d.Add(run_.stop_where, "the stop condition '" + run_.stop + "' has dimension " + dim.dimension.ToString() +
+                                     "; it must be a comparison such as VF <= 1[ft/s]");
+        expr.FoldConstants();
+        stop_ = ExpressionProgram(expr);
+        has_stop_ = true;
+      }
+    } catch (const std::invalid_argument& e) {  // syntax or dimension
+      d.Add(run_.stop_where, e.what());
+    }
+  }
+  d.ThrowIfAny();
+  Diagnostics guesses;
+  for (const RunSettings::TrimStage& stage : run_.trim) {
+    trim_.push_back(TrimStage{ResolveTrim(model_, stage.vary, stage.zero, stage.where), {}});
+    for (const auto& [state, text] : stage.guess) {
+      Location at = stage.where;
+      at.pointer += "/guess/" + state;
+      std::vector<int> one = ResolveTrim(model_, {state}, {state}, at).vary;
+      try {
+        Expression expr(text);
+        std::vector<std::string> unknown = expr.Resolve([&](const std::string& name) { return model_.BindSignal(name); });
+        for (const std::string& n : unknown) guesses.Add(at, "the guess names '" + n + "', which is no signal of the case");
+        if (!unknown.empty()) continue;
+        DimensionInfo dim = expr.InferDimension();
+        const Dimension& wanted = model_.signals()[model_.FindSignal(state)].unit.dimension;
+        if (!dim.any && dim.dimension != wanted)
+          guesses.Add(at, "'" + text + "' has dimension " + dim.dimension.ToString() + " but " + state + " is " + wanted.ToString());
+        expr.FoldConstants();
+        trim_.back().guesses.emplace_back(one.front(), ExpressionProgram(expr));
+      } catch (const std::invalid_argument& e) {
+        guesses.Add(at, e.what());
+      }
+    }
+  }
+  guesses.ThrowIfAny();
+  if (!metrics.empty()) {
+    std::vector<std::string> recorded;
+    for (int slot : record_slots_) recorded.push_back(model_.signals()[slot].name);
+    metrics_ = std::make_unique<Metrics>(model_, metrics, recorded);
+  }
+}
+
+void Simulation::Record(double t, const double* y, Recording& recording) const {
+  std::vector<double> row;
+  row.reserve(record_slots_.size() + 1);
+  row.push_back(t);
+  for (int slot : record_slots_) row.push_back(model_.signals()[slot].unit.FromInternal(y[slot]));
+  recording.rows.push_back(std::move(row));
+}
+
+void Simulation::Check(double t, const double* x, const double* f) {
+  // A value is non-finite when its 11 exponent bits are all ones: adding one to the exponent
+  // field then carries into the top bit, which no finite value reaches. And, add and or on
+  // integers: one pass the compiler vectorizes, with no branch per value.
+  auto non_finite = [](const double* v, int count) {
+    std::uint64_t carried = 0;
+    for (int i = 0; i < count; ++i)
+      carried |= (std::bit_cast<std::uint64_t>(v[i]) & kExponentBits) + kExponentOne;
+    return (carried & kTopBit) != 0;
+  };
+  const int n = model_.num_states();
+  if (!non_finite(x, n) && !non_finite(f, n) && !non_finite(model_.y(), model_.num_signals())) return;
+  std::string why = model_.DiagnoseNonFinite(t, x);
+  throw SimulationError(t, why.empty() ? "a value became non-finite" : why);
+}
+
+void Simulation::Interpolate(double t, double t0, double t1, double* out) const {
+  const double h = t1 - t0;
+  const double s = (t - t0) / h;
+  const double h00 = (1 + 2 * s) * (1 - s) * (1 - s), h10 = s * (1 - s) * (1 - s);
+  const double h01 = s * s * (3 - 2 * s), h11 = s * s * (s - 1);
+  for (std::size_t i = 0; i < x0_.size(); ++i)
+    out[i] = h00 * x0_[i] + h10 * h * f0_[i] + h01 * x1_[i] + h11 * h * f1_[i];
+}
+
+RunResult Simulation::Run() {
+  RunResult result;
+  result.evaluation = "interpreted";
+  if (run_.evaluation == "native") {
+    auto build_start = std::chrono::steady_clock::now();
+    try {
+      UseNativeEvaluation(model_);
+    } catch (const std::runtime_error& e) {
+      throw InputError({Problem{run_.evaluation_where, e.what()}});
+    }
+    result.native_build_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - build_start).count();
+  }
+  if (model_.evaluates_natively())
+    result.evaluation = model_.native_compiled_now() ? "native (compiled now)" : "native (cached)";
+  auto wall_start = std::chrono::steady_clock::now();
+  Recording& rec = result.recording;
+  rec.names.push_back("t");
+  rec.units.push_back(ParseUnit("s"));
+  for (int slot : record_slots_) {
+    rec.names.push_back(model_.signals()[slot].name);
+    rec.units.push_back(model_.signals()[slot].unit);
+  }
+  const int n = model_.num_states();
+  System system(model_);
+  StepperSettings settings{run_.solver, run_.dt, run_.rtol, run_.atol, run_.max_step, run_.linear_solver,
+                            run_.rtol_relative_to};
+  std::unique_ptr<Stepper> stepper = MakeStepper(settings, n);
+
+  double t = run_.t_start;
+  std::vector<double> x(n), f(n);
+  x0_.resize(n); f0_.resize(n); x1_.resize(n); f1_.resize(n); scratch_x_.resize(n); scratch_f_.resize(n);
+  std::vector<double> y1(model_.num_signals());
+  model_.InitialState(x.data());
+  model_.ResetModes(t);
+  for (const TrimStage& stage : trim_) {
+    if (!stage.guesses.empty()) {
+      model_.Evaluate(t, x.data(), f.data());
+      std::vector<double> values;
+      for (const auto& [state, program] : stage.guesses) values.push_back(program.Evaluate(model_.y()));
+      for (std::size_t i = 0; i < values.size(); ++i) x[static_cast<std::size_t>(stage.guesses[i].first)] = values[i];
+    }
+    result.trim_iterations += Trim(model_, stage, t, x);
+  }
+  model_.Evaluate(t, x.data(), f.data());
+  if (model_.UpdateModes(t, x.data())) model_.Evaluate(t, x.data(), f.data());
+  Check(t, x.data(), f.data());
+  Record(t, model_.y(), rec);
+  if (metrics_) metrics_->Update(t, model_.y());
+  const double interval = record_.interval;
+  long next_record = 1;
+  result.stop_reason = "end time";
+  if (StopHolds(model_.y())) {
+    result.stop_reason = "stop condition '" + run_.stop + "' holds at the start";
+    result.t_final = t;
+  }
+  while (result.stop_reason == "end time" && t < run_.t_end) {
+    double t_limit = std::min(run_.t_end, model_.NextBreakpoint(t));
+    x0_ = x;
+    f0_ = f;
+    const double t0 = t;
+    stepper->Step(system, t, x, f, t_limit);
+    Check(t, x.data(), f.data());
+    x1_ = x;
+    f1_ = f;
+    // The signals at the step's end are kept aside only when an evaluation inside the step
+    // (the stop's bisection, a recorded instant) is about to overwrite them.
+    bool kept = false;
+    auto keep_step_end = [&] {
+      if (!kept) std::copy(model_.y(), model_.y() + model_.num_signals(), y1.begin());
+      kept = true;
+    };
+    double t_end_of_step = t;
+    bool stopping = StopHolds(model_.y());
+    if (stopping) {
+      // Bisect on the interpolant for the first instant the condition holds.
+      double lo = t0, hi = t;
+      for (int k = 0; k < 60 && hi - lo > 1e-12 * std::max(1.0, std::abs(hi)); ++k) {
+        double mid = 0.5 * (lo + hi);
+        keep_step_end();
+        Interpolate(mid, t0, t, scratch_x_.data());
+        model_.Evaluate(mid, scratch_x_.data(), scratch_f_.data());
+        ++result.output_evaluations;
+        (StopHolds(model_.y()) ? hi : lo) = mid;
+      }
+      t_end_of_step = hi;
+      result.stop_reason = "stop condition '" + run_.stop + "'";
+    }
+    // Recorded points inside the step, from the interpolant.
+    while (interval > 0.0) {
+      double tr = run_.t_start + static_cast<double>(next_record) * interval;
+      if (tr >= t_end_of_step - 1e-9 * interval) break;  // at the step's end: recorded below
+      keep_step_end();
+      Interpolate(tr, t0, t, scratch_x_.data());
+      model_.Evaluate(tr, scratch_x_.data(), scratch_f_.data());
+      ++result.output_evaluations;
+      Record(tr, model_.y(), rec);
+      ++next_record;
+    }
+    if (stopping) {
+      Interpolate(t_end_of_step, t0, t, x.data());
+      model_.Evaluate(t_end_of_step, x.data(), f.data());
+      ++result.output_evaluations;
+      t = t_end_of_step;
+      Record(t, model_.y(), rec);
+      if (metrics_) metrics_->Update(t, model_.y());
+      result.t_final = t;
+      break;
+    }
+    // Modes switch before the step's end is recorded, so a recorded instant shows the values
+    // that hold from it on (a step source shows its new value at its switching time).
+    if (kept) std::copy(y1.begin(), y1.end(), model_.mutable_y());
+    if (model_.UpdateModes(t, x.data())) {
+      ++result.mode_changes;
+      model_.Evaluate(t, x.data(), f.data());
+      stepper->Restart();
+      Check(t, x.data(), f.data());
+    }
+    bool on_record_time = interval > 0.0 &&
+        std::abs(run_.t_start + static_cast<double>(next_record) * interval - t) <= 1e-9 * interval;
+    if (interval == 0.0 || on_record_time || t >= run_.t_end) {
+      Record(t, model_.y(), rec);
+      if (on_record_time) ++next_record;
+    }
+    if (metrics_) metrics_->Update(t, model_.y());
+    result.t_final = t;
+  }
+  result.stats = stepper->stats();
+  if (metrics_) result.metrics = metrics_->Finish(t, model_.y(), rec.rows);
+  result.final_state = x;
+  result.final_signals.assign(model_.y(), model_.y() + model_.num_signals());
+  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return result;
+}
+
+}  // namespace skidflow

@@ -1,0 +1,71 @@
+// Running a linked model: steps the solver, lets modes switch between steps, lands on
+// breakpoints, records the chosen signals at an interval independent of the step, and stops
+// at the end time or where the stop condition first holds (located by bisection on the
+// step's interpolant).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/spec/case.h"
+#include "engine/expr/expression_program.h"
+#include "engine/model/model.h"
+#include "engine/solvers/stepper.h"
+#include "engine/run/metrics.h"
+#include "engine/run/trim.h"
+
+namespace skidflow {
+
+struct Recording {
+  std::vector<std::string> names;  // "t", then the signals
+  std::vector<Unit> units;         // the units values are written in
+  std::vector<std::vector<double>> rows;  // each: time, then values in `units`
+};
+
+struct RunResult {
+  Recording recording;
+  double t_final = 0.0;
+  std::string stop_reason;
+  StepperStats stats;
+  long output_evaluations = 0;  // evaluations made for recording and locating the stop
+  long mode_changes = 0;        // accepted steps after which some block switched mode
+  double wall_seconds = 0.0;  // the run itself, after any native code was built
+  std::string evaluation;     // "interpreted", "native (compiled now)" or "native (cached)"
+  double native_build_seconds = 0.0;
+  int trim_iterations = 0;  // Newton iterations of the starting equilibrium (0: none asked)
+  std::vector<double> final_state;
+  std::vector<double> final_signals;  // internal units, every slot
+  std::vector<MetricValue> metrics;
+};
+
+class Simulation {
+ public:
+  // Compiles the stop condition and resolves the recorded signals; throws InputError.
+  Simulation(Model& model, const RunSettings& run, const RecordSettings& record,
+             const std::vector<MetricSpec>& metrics = {});
+  RunResult Run();
+
+ private:
+  class System;
+  void Record(double t, const double* y, Recording& recording) const;
+  void Check(double t, const double* x, const double* f);
+  bool StopHolds(const double* y) const { return has_stop_ && stop_.Evaluate(y) != 0.0; }
+  // Hermite cubic through (t0, x0, f0) and (t1, x1, f1) at t.
+  void Interpolate(double t, double t0, double t1, double* out) const;
+
+  Model& model_;
+  RunSettings run_;
+  RecordSettings record_;
+  std::vector<int> record_slots_;
+  bool has_stop_ = false;
+  ExpressionProgram stop_;
+  struct TrimStage : TrimProblem {
+    std::vector<std::pair<int, ExpressionProgram>> guesses;  // state index, starting value
+  };
+  std::vector<TrimStage> trim_;  // solved in order
+  std::unique_ptr<Metrics> metrics_;
+  std::vector<double> x0_, f0_, x1_, f1_, scratch_x_, scratch_f_;
+};
+
+}  // namespace skidflow

@@ -1,0 +1,257 @@
+#include "engine/solvers/cvode/cvode_stepper.h"
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunlinsol/sunlinsol_klu.h>
+#include <sunmatrix/sunmatrix_dense.h>
+#include <sunmatrix/sunmatrix_sparse.h>
+
+#include "engine/solvers/cvode/compiled_sundials_kernels.h"
+#include "engine/solvers/cvode/small_lu_solver.h"
+#include "engine/core/error.h"
+
+namespace skidflow {
+
+struct CvodeStepper::Impl {
+  SUNContext context = nullptr;
+  N_Vector y = nullptr;
+  SUNMatrix matrix = nullptr;
+  SUNLinearSolver solver = nullptr;
+  void* memory = nullptr;
+  OdeSystem* system = nullptr;
+  std::exception_ptr failure;  // an exception from the model, carried across the C library
+  bool initialized = false;
+  int size = 0;
+  const JacobianPattern* pattern = nullptr;  // set: sparse Jacobian by column groups
+  std::vector<double> increments;            // of the difference quotients, per column
+  long jacobian_evaluations = 0;             // derivative evaluations made for Jacobians
+  long root_evaluations = 0;                 // and for the switching functions
+  // rtol relative to the largest magnitudes: |x_i| so far, over accepted steps (else empty).
+  std::vector<double> largest;
+  double rtol = 0.0, atol = 0.0;
+};
+
+namespace {
+
+// Runs a callback's work. An exception from the model is kept and CVODE told the failure is
+// unrecoverable: CVode returns, and Step rethrows the model's own message.
+template <class Work>
+int Guarded(CvodeStepper::Impl* impl, Work&& work) {
+  try {
+    work();
+  } catch (...) {
+    impl->failure = std::current_exception();
+    return -1;
+  }
+  return 0;
+}
+
+int Rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
+  auto* impl = static_cast<CvodeStepper::Impl*>(user_data);
+  return Guarded(impl, [&] { impl->system->Derivative(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot)); });
+}
+
+int RootFunctions(sunrealtype t, N_Vector y, sunrealtype* g, void* user_data) {
+  auto* impl = static_cast<CvodeStepper::Impl*>(user_data);
+  return Guarded(impl, [&] {
+    impl->system->Roots(t, N_VGetArrayPointer(y), g);
+    ++impl->root_evaluations;
+  });
+}
+
+// The Jacobian by difference quotients, one perturbed evaluation per column group
+// (engine/model/jacobian_pattern.h), with the increments of CVODE's dense difference quotients
+// (cvLsDenseDQJac: sqrt(unit roundoff) relative, bounded below by the error weights).
+void FillJacobian(CvodeStepper::Impl* s, sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix jacobian,
+                  N_Vector weights, N_Vector perturbed, N_Vector perturbed_f) {
+  const JacobianPattern& p = *s->pattern;
+  const int n = p.size;
+  const double* yv = N_VGetArrayPointer(y);
+  const double* fv = N_VGetArrayPointer(fy);
+  CVodeGetErrWeights(s->memory, weights);
+  const double* w = N_VGetArrayPointer(weights);
+  double h = 0.0;
+  CVodeGetCurrentStep(s->memory, &h);
+  const double fnorm = N_VWrmsNorm(fy, weights);
+  const double min_increment =
+      fnorm != 0.0 ? 1000.0 * std::abs(h) * DBL_EPSILON * n * fnorm : 1.0;
+  const double relative = std::sqrt(DBL_EPSILON);
+  // CVODE zeroes the matrix first, and SUNDIALS' own zero clears the structure: write it.
+  sunindextype* start = SUNSparseMatrix_IndexPointers(jacobian);
+  sunindextype* row = SUNSparseMatrix_IndexValues(jacobian);
+  double* value = SUNSparseMatrix_Data(jacobian);
+  sunindextype k = 0;
+  for (int j = 0; j < n; ++j) {
+    start[j] = k;
+    for (int i : p.rows_of_column[static_cast<std::size_t>(j)]) row[k++] = i;
+  }
+  start[n] = k;
+  double* yp = N_VGetArrayPointer(perturbed);
+  double* fp = N_VGetArrayPointer(perturbed_f);
+  for (int i = 0; i < n; ++i) yp[i] = yv[i];
+  for (const std::vector<int>& group : p.groups) {
+    for (int j : group) {
+      double inc = std::max(relative * std::abs(yv[j]), min_increment / w[j]);
+      yp[j] = yv[j] + inc;
+      s->increments[static_cast<std::size_t>(j)] = yp[j] - yv[j];  // as represented
+    }
+    s->system->Derivative(t, yp, fp);
+    ++s->jacobian_evaluations;
+    for (int j : group) {
+      const double inc = s->increments[static_cast<std::size_t>(j)];
+      for (sunindextype e = start[j]; e < start[j + 1]; ++e) value[e] = (fp[row[e]] - fv[row[e]]) / inc;
+      yp[j] = yv[j];
+    }
+  }
+}
+
+int SparseJacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix jacobian, void* user_data,
+                   N_Vector weights, N_Vector perturbed, N_Vector perturbed_f) {
+  auto* s = static_cast<CvodeStepper::Impl*>(user_data);
+  return Guarded(s, [&] { FillJacobian(s, t, y, fy, jacobian, weights, perturbed, perturbed_f); });
+}
+
+// CVODE's error weights, 1/(rtol*max(|x_i|, largest |x_i| so far) + atol): see the header.
+int LargestMagnitudeWeights(N_Vector y, N_Vector weights, void* user_data) {
+  auto* s = static_cast<CvodeStepper::Impl*>(user_data);
+  const double* yv = N_VGetArrayPointer(y);
+  double* w = N_VGetArrayPointer(weights);
+  for (std::size_t i = 0; i < s->largest.size(); ++i)
+    w[i] = 1.0 / (s->rtol * std::max(std::abs(yv[i]), s->largest[i]) + s->atol);
+  return 0;
+}
+
+long Counter(void* memory, int (*get)(void*, long*)) {
+  long value = 0;
+  get(memory, &value);
+  return value;
+}
+
+}  // namespace
+
+CvodeStepper::CvodeStepper(const StepperSettings& settings, int size)
+    : impl_(std::make_unique<Impl>()), settings_(settings) {
+  impl_->size = size;
+  if (SUNContext_Create(nullptr, &impl_->context) != 0) throw std::runtime_error("cvode: cannot create a SUNDIALS context");
+  impl_->y = N_VNew_Serial(size > 0 ? size : 1, impl_->context);
+  if (impl_->y) UseCompiledVectorKernels(impl_->y);
+  impl_->memory = CVodeCreate(CV_BDF, impl_->context);
+  if (!impl_->y || !impl_->memory) throw std::runtime_error("cvode: cannot allocate the solver");
+}
+
+CvodeStepper::~CvodeStepper() {
+  if (impl_->memory) CVodeFree(&impl_->memory);
+  if (impl_->solver) SUNLinSolFree(impl_->solver);
+  if (impl_->matrix) SUNMatDestroy(impl_->matrix);
+  if (impl_->y) N_VDestroy(impl_->y);
+  if (impl_->context) SUNContext_Free(&impl_->context);
+}
+
+void CvodeStepper::Initialize(OdeSystem& system, double t) {
+  Impl& s = *impl_;
+  if (CVodeInit(s.memory, Rhs, t, s.y) != CV_SUCCESS) throw SimulationError(t, "cvode: cannot initialize the solver");
+  CVodeSetUserData(s.memory, &s);
+  s.rtol = settings_.rtol;
+  s.atol = settings_.atol;
+  if (settings_.rtol_relative_to == "largest") {
+    const double* y = N_VGetArrayPointer(s.y);
+    s.largest.resize(static_cast<std::size_t>(s.size));
+    for (std::size_t i = 0; i < s.largest.size(); ++i) s.largest[i] = std::abs(y[i]);
+    CVodeWFtolerances(s.memory, LargestMagnitudeWeights);
+  } else {
+    CVodeSStolerances(s.memory, settings_.rtol, settings_.atol);
+  }
+  const JacobianPattern* pattern = system.pattern();
+  const sunindextype n = s.size > 0 ? s.size : 1;
+  if (pattern && pattern->size == s.size && s.size > 0) {
+    s.pattern = pattern;
+    s.increments.assign(static_cast<std::size_t>(s.size), 0.0);
+    s.matrix = SUNSparseMatrix(n, n, pattern->nonzeros(), CSC_MAT, s.context);
+    if (s.matrix) UseCompiledSparseMatrixKernels(s.matrix);
+    const bool small = settings_.linear_solver == "small_lu" ||
+                       (settings_.linear_solver == "auto" && s.size <= kSmallLuLimit);
+    if (s.matrix) s.solver = small ? NewSmallLuSolver(s.context, s.size) : SUNLinSol_KLU(s.y, s.matrix, s.context);
+  } else {
+    s.matrix = SUNDenseMatrix(n, n, s.context);
+    s.solver = s.matrix ? SUNLinSol_Dense(s.y, s.matrix, s.context) : nullptr;
+  }
+  if (!s.matrix || !s.solver) throw std::runtime_error("cvode: cannot allocate the linear solver");
+  CVodeSetLinearSolver(s.memory, s.solver, s.matrix);
+  if (s.pattern) CVodeSetJacFn(s.memory, SparseJacobian);
+  if (system.num_roots() > 0 && CVodeRootInit(s.memory, system.num_roots(), RootFunctions) != CV_SUCCESS)
+    throw std::runtime_error("cvode: cannot set up the switching functions");
+  CVodeSetMaxNumSteps(s.memory, 1000000);
+  if (settings_.max_step > 0.0) CVodeSetMaxStep(s.memory, settings_.max_step);
+  if (settings_.dt > 0.0) CVodeSetInitStep(s.memory, settings_.dt);
+  CVodeSetErrHandlerFn(s.memory, [](int, const char*, const char*, char*, void*) {}, nullptr);
+  s.initialized = true;
+}
+
+// CVODE's counters as of now, since its last (re)initialization.
+StepperStats CvodeStepper::SegmentCounters() const {
+  void* m = impl_->memory;
+  StepperStats c;
+  c.steps = Counter(m, CVodeGetNumSteps);
+  c.rejected = Counter(m, CVodeGetNumErrTestFails) + Counter(m, CVodeGetNumNonlinSolvConvFails);
+  c.evaluations = Counter(m, CVodeGetNumRhsEvals) + Counter(m, CVodeGetNumLinRhsEvals);
+  c.jacobians = Counter(m, CVodeGetNumJacEvals);
+  c.factorizations = Counter(m, CVodeGetNumLinSolvSetups);
+  c.newton_iterations = Counter(m, CVodeGetNumNonlinSolvIters);
+  return c;
+}
+
+// The counters restart with the solver: base_ holds the finished segments' sums.
+void CvodeStepper::AddCounters(const StepperStats& segment, StepperStats& total) {
+  total.steps += segment.steps;
+  total.rejected += segment.rejected;
+  total.evaluations += segment.evaluations;
+  total.jacobians += segment.jacobians;
+  total.factorizations += segment.factorizations;
+  total.newton_iterations += segment.newton_iterations;
+}
+
+void CvodeStepper::Step(OdeSystem& system, double& t, std::vector<double>& x, std::vector<double>& f,
+                        double t_limit) {
+  Impl& s = *impl_;
+  s.system = &system;
+  const std::size_t n = x.size();
+  double* y = N_VGetArrayPointer(s.y);
+  if (restart_) {
+    for (std::size_t i = 0; i < n; ++i) y[i] = x[i];
+    if (!s.initialized) {
+      Initialize(system, t);
+    } else {
+      AddCounters(SegmentCounters(), base_);
+      if (CVodeReInit(s.memory, t, s.y) != CV_SUCCESS) throw SimulationError(t, "cvode: cannot reinitialize the solver");
+    }
+    restart_ = false;
+  }
+  CVodeSetStopTime(s.memory, t_limit);
+  double t_reached = t;
+  int status = CVode(s.memory, t_limit, s.y, &t_reached, CV_ONE_STEP);
+  if (s.failure) {
+    std::exception_ptr e = s.failure;
+    s.failure = nullptr;
+    std::rethrow_exception(e);
+  }
+  if (status < 0)
+    throw SimulationError(t, std::string("cvode: ") + CVodeGetReturnFlagName(status) +
+                                 " (rtol " + FormatNumber(settings_.rtol) + ", atol " + FormatNumber(settings_.atol) +
+                                 "); the model may be discontinuous or ill-conditioned here");
+  // Landing on the limit: CVODE may stop a rounding short of it.
+  t = std::abs(t_limit - t_reached) <= 1e-12 * std::max(1.0, std::abs(t_limit)) ? t_limit : t_reached;
+  for (std::size_t i = 0; i < n; ++i) x[i] = y[i];
+  for (std::size_t i = 0; i < s.largest.size(); ++i) s.largest[i] = std::max(s.largest[i], std::abs(y[i]));
+  // The derivative at the new point, which also leaves the model's signals there.
+  system.Derivative(t, x.data(), f.data());
+  ++extra_evaluations_;
+  stats_ = base_;
+  AddCounters(SegmentCounters(), stats_);
+  stats_.evaluations += s.jacobian_evaluations + s.root_evaluations + extra_evaluations_;
+}
+
+}  // namespace skidflow

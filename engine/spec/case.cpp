@@ -1,0 +1,213 @@
+#include "engine/spec/case.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <set>
+
+#include "engine/solvers/registry.h"
+
+namespace skidflow {
+
+namespace {
+
+bool IsValueSpec(const Json& v) {
+  if (v.is_number()) return true;
+  return v.is_object() && v.size() == 2 && v.contains("value") && v.contains("unit") &&
+         v.at("value").is_number() && v.at("unit").is_string();
+}
+
+void ReadOverrides(const Json& object, const Location& where, Diagnostics& d,
+                   std::vector<ValueOverride>& out) {
+  if (!object.is_object()) {
+    d.Add(where, "expected an object of NAME: value");
+    return;
+  }
+  for (auto it = object.begin(); it != object.end(); ++it) {
+    Location at = where;
+    at.pointer = PointerTo(where.pointer, it.key());
+    if (!IsValueSpec(it.value())) {
+      d.Add(at, "expected a number or {\"value\": number, \"unit\": \"...\"}");
+      continue;
+    }
+    out.push_back(ValueOverride{it.key(), it.value(), at});
+  }
+}
+
+double PositiveNumber(ObjectReader& r, const std::string& key, double fallback, bool allow_zero) {
+  double v = r.OptionalNumber(key, fallback);
+  if (!std::isfinite(v) || v < 0.0 || (!allow_zero && v == 0.0)) {
+    r.Problem(key, "expected a positive number");
+    return fallback;
+  }
+  return v;
+}
+
+}  // namespace
+
+Case ParseCase(const Json& json, const std::string& path) {
+  Diagnostics d;
+  Case c;
+  c.path = path;
+  ObjectReader top(json, Location{path, "", "", ""}, d);
+  top.AllowOnly({"name", "title", "notes", "modules", "parameters", "initial", "run", "record", "trim", "metrics"});
+  if (const Json* m = top.Get("metrics")) c.metrics = ParseMetrics(*m, top.At("metrics"), path, d);
+  c.name = top.RequireString("name");
+  c.title = top.RequireString("title");
+  if (const Json* modules = top.Require("modules")) {
+    if (!modules->is_array() || modules->empty()) {
+      top.Problem("modules", "expected a non-empty array of module instances");
+    } else {
+      std::set<std::string> names;
+      for (std::size_t i = 0; i < modules->size(); ++i) {
+        Location at = top.At("modules");
+        at.pointer = PointerTo(at.pointer, i);
+        ObjectReader r((*modules)[i], at, d);
+        r.AllowOnly({"instance", "diagram", "bind", "parameters"});
+        ModuleInstance m;
+        m.name = r.RequireString("instance");
+        m.where = at;
+        std::string diagram = r.RequireString("diagram");
+        if (!diagram.empty()) m.diagram_path = PathRelativeTo(path, diagram);
+        if (!m.name.empty() && !names.insert(m.name).second)
+          r.Problem("instance", "instance name '" + m.name + "' is used twice");
+        if (m.name.find('.') != std::string::npos)
+          r.Problem("instance", "an instance name may not contain '.'");
+        if (const Json* bind = r.Get("bind")) {
+          if (!bind->is_object()) r.Problem("bind", "expected an object of INTERFACE_NAME: GLOBAL_NAME");
+          else
+            for (auto it = bind->begin(); it != bind->end(); ++it) {
+              if (!it.value().is_string()) r.Problem("bind/" + it.key(), "expected a signal name");
+              else m.bind.emplace_back(it.key(), it.value().get<std::string>());
+            }
+        }
+        if (const Json* params = r.Get("parameters")) ReadOverrides(*params, r.At("parameters"), d, m.parameters);
+        c.modules.push_back(m);
+      }
+    }
+  }
+  if (const Json* p = top.Get("parameters")) ReadOverrides(*p, top.At("parameters"), d, c.parameters);
+  if (const Json* p = top.Get("initial")) ReadOverrides(*p, top.At("initial"), d, c.initial);
+  if (const Json* run = top.Require("run")) {
+    ObjectReader r(*run, top.At("run"), d);
+    r.AllowOnly({"solver", "t_start", "t_end", "dt", "rtol", "atol", "max_step", "stop", "evaluation",
+                 "linear_solver", "rtol_relative_to"});
+    c.run.solver = r.OptionalString("solver", "dopri5");
+    if (c.run.solver != "rk4" && c.run.solver != "dopri5" && c.run.solver != "cvode")
+      r.Problem("solver", "expected \"rk4\", \"dopri5\" or \"cvode\", got \"" + c.run.solver + "\"");
+    c.run.t_start = r.OptionalNumber("t_start", 0.0);
+    if (r.Require("t_end")) c.run.t_end = r.OptionalNumber("t_end", 1.0);
+    if (!(c.run.t_end > c.run.t_start)) r.Problem("t_end", "the end time must be after the start time");
+    c.run.dt = PositiveNumber(r, "dt", 0.0, true);
+    c.run.rtol = PositiveNumber(r, "rtol", 1e-6, false);
+    c.run.atol = PositiveNumber(r, "atol", 1e-9, false);
+    c.run.max_step = PositiveNumber(r, "max_step", 0.0, true);
+    if (c.run.solver == "rk4" && c.run.dt == 0.0 && r.ok())
+      r.Problem("dt", "the rk4 solver needs a step \"dt\"");
+    c.run.evaluation = r.OptionalString("evaluation", "interpreted");
+    c.run.evaluation_where = r.At("evaluation");
+    if (c.run.evaluation != "interpreted" && c.run.evaluation != "native")
+      r.Problem("evaluation", "expected \"interpreted\" or \"native\", got \"" + c.run.evaluation + "\"");
+    c.run.linear_solver = r.OptionalString("linear_solver", "auto");
+    if (!IsLinearSolverName(c.run.linear_solver))
+      r.Problem("linear_solver", "expected \"auto\", \"small_lu\" or \"klu\", got \"" + c.run.linear_solver + "\"");
+    c.run.rtol_relative_to = r.OptionalString("rtol_relative_to", "largest");
+    if (!IsRtolReferenceName(c.run.rtol_relative_to))
+      r.Problem("rtol_relative_to", "expected \"largest\" or \"current\", got \"" + c.run.rtol_relative_to + "\"");
+    c.run.stop = r.OptionalString("stop");
+    c.run.stop_where = r.At("stop");
+  }
+  if (const Json* record = top.Get("record")) {
+    ObjectReader r(*record, top.At("record"), d);
+    r.AllowOnly({"signals", "interval"});
+    c.record.where = r.where();
+    c.record.interval = PositiveNumber(r, "interval", 0.0, true);
+    if (const Json* s = r.Get("signals")) {
+      if (!s->is_array()) r.Problem("signals", "expected an array of signal names");
+      else
+        for (std::size_t i = 0; i < s->size(); ++i) {
+          if (!(*s)[i].is_string()) r.Problem("signals/" + std::to_string(i), "expected a signal name");
+          else c.record.signals.push_back((*s)[i].get<std::string>());
+        }
+    }
+  }
+  if (const Json* trim = top.Get("trim")) {
+    auto stage = [&](const Json& stage_json, const Location& where) {
+      ObjectReader r(stage_json, where, d);
+      r.AllowOnly({"vary", "zero", "guess"});
+      RunSettings::TrimStage st;
+      if (const Json* guess = r.Get("guess")) {
+        if (!guess->is_object()) r.Problem("guess", "expected an object of STATE: \"expression of signals\"");
+        else
+          for (auto it = guess->begin(); it != guess->end(); ++it) {
+            if (!it.value().is_string()) r.Problem("guess/" + it.key(), "expected an expression (a string)");
+            else st.guess.emplace_back(it.key(), it.value().get<std::string>());
+          }
+      }
+      st.where = where;
+      auto names = [&](const std::string& key, std::vector<std::string>& out) {
+        const Json* list = r.Require(key);
+        if (list == nullptr) return;
+        if (!list->is_array() || list->empty()) {
+          r.Problem(key, "expected a non-empty array of state signal names");
+          return;
+        }
+        for (std::size_t i = 0; i < list->size(); ++i) {
+          if (!(*list)[i].is_string()) r.Problem(key + "/" + std::to_string(i), "expected a signal name");
+          else out.push_back((*list)[i].get<std::string>());
+        }
+      };
+      names("vary", st.vary);
+      names("zero", st.zero);
+      if (st.vary.size() != st.zero.size())
+        r.Problem("", "trim needs as many states to vary (" + std::to_string(st.vary.size()) +
+                          ") as derivatives to zero (" + std::to_string(st.zero.size()) + ")");
+      c.run.trim.push_back(st);
+    };
+    if (trim->is_array()) {
+      for (std::size_t i = 0; i < trim->size(); ++i) {
+        Location at = top.At("trim");
+        at.pointer = PointerTo(at.pointer, i);
+        stage((*trim)[i], at);
+      }
+    } else {
+      stage(*trim, top.At("trim"));
+    }
+  }
+  d.ThrowIfAny();
+  return c;
+}
+
+Case LoadCase(const std::string& path) { return ParseCase(LoadJsonFile(path), path); }
+
+Case SingleDiagramCase(const std::string& diagram_path) {
+  Case c;
+  c.path = diagram_path;
+  c.name = "diagram";
+  ModuleInstance m;
+  m.name = "";
+  m.diagram_path = diagram_path;
+  m.where = Location{diagram_path, "", "", ""};
+  c.modules.push_back(m);
+  return c;
+}
+
+ValueOverride ParseSetArgument(const std::string& text) {
+  Location where{"--set " + text, "", "", ""};
+  std::size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError({Problem{where, "expected NAME=VALUE or NAME=VALUE UNIT"}});
+  std::string name = text.substr(0, eq);
+  std::string rest = text.substr(eq + 1);
+  const char* begin = rest.c_str();
+  char* end = nullptr;
+  double value = std::strtod(begin, &end);
+  if (end == begin || !std::isfinite(value))
+    throw InputError({Problem{where, "'" + rest + "' does not start with a number"}});
+  std::string unit = end;
+  while (!unit.empty() && unit.front() == ' ') unit.erase(unit.begin());
+  Json v = value;
+  if (!unit.empty()) v = Json{{"value", value}, {"unit", unit}};
+  return ValueOverride{name, v, where};
+}
+
+}  // namespace skidflow

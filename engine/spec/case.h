@@ -1,0 +1,98 @@
+// A case: a total system (the report's Figures 64-66) as read from cases/*.json.
+//
+//   { "name": "...", "title": "...", "notes": "...",
+//     "modules": [ {"instance": "brake", "diagram": "../diagrams/brake.json",
+//                   "bind": {"PB": "PB_LEFT"}, "parameters": {"CB1": 6.2e5}} ],
+//     "parameters": {"brake.CB1": {"value": 6.2e5, "unit": "lbf/in"}},
+//     "initial": {"brake.XP": 0.0},
+//     "run": {"solver": "dopri5", "rtol": 1e-6, "atol": 1e-9, "max_step": 0.01,
+//             "dt": 1e-4, "t_end": 10, "stop": "VF <= 1[ft/s]", "evaluation": "native"},
+//     "record": {"signals": ["VF", "brake.XP"], "interval": 0.01},
+//     "trim": [{"vary": ["Z", "ZWM"], "zero": ["ZD", "ZWMD"]}] }   (stages, solved in order)
+//
+// Diagram paths are relative to the case file. An instance's interface signals bind to global
+// names (by default their own names); its internal signals are prefixed "instance.".
+// Parameter values: a number (in the parameter's declared unit) or {"value", "unit"}.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/core/json_file.h"
+#include "engine/spec/metric_spec.h"
+
+namespace skidflow {
+
+struct ValueOverride {
+  std::string name;  // "instance.PARAM", or "PARAM" where only one instance has it
+  Json value;        // number, or {"value": number, "unit": "..."}
+  Location where;
+};
+
+struct ModuleInstance {
+  std::string name;
+  std::string diagram_path;  // resolved against the case file's folder
+  std::vector<std::pair<std::string, std::string>> bind;  // interface name -> global name
+  std::vector<ValueOverride> parameters;                  // names without the instance prefix
+  Location where;
+};
+
+struct RunSettings {
+  std::string solver = "dopri5";  // "rk4", "dopri5" or "cvode" (stiff: BDF)
+  double t_start = 0.0;
+  double t_end = 1.0;
+  double dt = 0.0;        // rk4: the step; dopri5, cvode: the first step (0: chosen automatically)
+  double rtol = 1e-6;
+  double atol = 1e-9;
+  double max_step = 0.0;  // dopri5, cvode: 0 means no limit
+  std::string stop;       // expression over global signals, true to stop; "" for none
+  Location stop_where;
+  // "interpreted": block by block; "native": compiled to machine code first
+  // (engine/run/native_evaluation.h), the same numbers faster.
+  std::string evaluation = "interpreted";
+  Location evaluation_where;
+  // cvode's Newton matrix: "auto", "small_lu" or "klu" (engine/solvers/stepper.h).
+  std::string linear_solver = "auto";
+  // cvode: rtol relative to each state's "largest" magnitude so far or its "current" one.
+  std::string rtol_relative_to = "largest";
+  // Static equilibrium at the start, in stages solved one after the other: each varies the
+  // initial values of its `vary` states until the derivatives of its `zero` states vanish
+  // (engine/run/trim.h). Stages let a weakly coupled part (the wheel) be solved after the part
+  // it rests on (the gear). Empty: no trim.
+  struct TrimStage {
+    std::vector<std::string> vary, zero;
+    // Starting values for the stage's Newton iteration: state name -> expression of the
+    // signals as the earlier stages left them (e.g. "WW": "VF/RUR").
+    std::vector<std::pair<std::string, std::string>> guess;
+    Location where;
+  };
+  std::vector<TrimStage> trim;
+};
+
+struct RecordSettings {
+  std::vector<std::string> signals;  // empty: every interface signal (every signal if none)
+  double interval = 0.0;             // 0: every accepted step
+  Location where;
+};
+
+struct Case {
+  std::string path, name, title;
+  std::vector<ModuleInstance> modules;
+  std::vector<ValueOverride> parameters;  // "instance.PARAM"
+  std::vector<ValueOverride> initial;     // global signal name of a stateful block's output
+  RunSettings run;
+  RecordSettings record;
+  std::vector<MetricSpec> metrics;
+};
+
+Case LoadCase(const std::string& path);
+Case ParseCase(const Json& json, const std::string& path);
+
+// A case of one diagram, for running or drawing a diagram alone (instance name "").
+Case SingleDiagramCase(const std::string& diagram_path);
+
+// Reads a --set argument "NAME=VALUE" or "NAME=VALUE UNIT" into an override.
+ValueOverride ParseSetArgument(const std::string& text);
+
+}  // namespace skidflow
