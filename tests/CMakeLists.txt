@@ -33,6 +33,7 @@ add_executable(skidflow_tests
   blocks/nonlinear_test.cpp
   blocks/switching_test.cpp
   tools/cli_test.cpp
+  tools/diagram_dot_test.cpp
   tools/twin_test.cpp
 )
 target_link_libraries(skidflow_tests PRIVATE skidflow_test_main skidflow_twin)

@@ -101,4 +101,38 @@ std::string ModelToDot(const Model& model, const std::string& title) {
   return out;
 }
 
+std::string ModulesToDot(const Model& model, const std::string& title) {
+  std::string out = "digraph skidflow_modules {\n";
+  out += "  graph [rankdir=LR, fontname=\"Helvetica\", label=\"" + Escape(title) + "\", labelloc=t];\n";
+  out += "  node [fontname=\"Helvetica\", fontsize=11, shape=box, style=rounded];\n";
+  out += "  edge [fontname=\"Helvetica\", fontsize=9];\n";
+  std::map<std::string, std::string> node_of;  // instance name -> node id
+  for (std::size_t k = 0; k < model.instances().size(); ++k) {
+    const InstanceInfo& inst = model.instances()[k];
+    node_of[inst.name] = "m" + std::to_string(k);
+    std::string name = inst.name.empty() ? inst.diagram_name : inst.name;
+    // The title alone, shortened: the report sections are in the equation view's boundaries.
+    out += "  " + node_of[inst.name] + " [label=\"" + Escape(name) + "\\n" + Escape(Shorten(inst.title, 40)) +
+           "\", tooltip=\"" + Escape(inst.source) + "\"];\n";
+  }
+  std::set<std::string> external;
+  for (const InstanceInfo& consumer : model.instances())
+    for (const std::string& s : consumer.inputs) {
+      int slot = model.FindSignal(s);
+      if (slot < 0) continue;
+      const SignalInfo& signal = model.signals()[static_cast<std::size_t>(slot)];
+      std::string label = Escape(s) + (signal.unit.text.empty() || signal.unit.text == "1" ? "" : " [" + Escape(signal.unit.text) + "]");
+      std::string from;
+      if (signal.producer >= 0 && node_of.count(signal.instance)) {
+        from = node_of[signal.instance];
+      } else {
+        from = "\"external:" + Escape(s) + "\"";
+        if (external.insert(s).second) out += "  " + from + " [shape=plaintext, style=\"\", label=\"" + Escape(s) + "\"];\n";
+      }
+      out += "  " + from + " -> " + node_of[consumer.name] + " [label=\"" + label + "\"];\n";
+    }
+  out += "}\n";
+  return out;
+}
+
 }  // namespace skidflow

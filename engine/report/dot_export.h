@@ -9,6 +9,12 @@
 
 namespace skidflow {
 
+// The equation-level view: every block of every instance.
 std::string ModelToDot(const Model& model, const std::string& title);
+
+// The module-level view of the report's Figures 64-66: one box per module instance, and one
+// edge per interface signal from the instance that produces it to each that reads it,
+// labelled with the signal's name and unit. Inputs nothing produces enter from the left.
+std::string ModulesToDot(const Model& model, const std::string& title);
 
 }  // namespace skidflow

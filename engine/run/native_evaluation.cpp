@@ -1,7 +1,6 @@
 #include "engine/run/native_evaluation.h"
 
 #include <dlfcn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -13,6 +12,7 @@
 #include <stdexcept>
 
 #include "engine/core/error.h"
+#include "engine/core/process.h"
 #include "engine/model/model.h"
 #include "engine/expr/code_writer.h"
 
@@ -51,27 +51,6 @@ std::string Fingerprint(const std::string& text) {
   char out[17];
   std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(h));
   return out;
-}
-
-// Runs the compiler without a shell; its messages go to `log`. Returns the exit status.
-int RunCompiler(const std::vector<std::string>& args, const fs::path& log) {
-  std::vector<char*> argv;
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = fork();
-  if (pid < 0) return -1;
-  if (pid == 0) {
-    if (std::FILE* f = std::fopen(log.c_str(), "w")) {
-      dup2(fileno(f), STDOUT_FILENO);
-      dup2(fileno(f), STDERR_FILENO);
-    }
-    execvp(argv[0], argv.data());
-    std::fprintf(stderr, "cannot run the compiler '%s'\n", argv[0]);
-    _exit(127);
-  }
-  int status = 0;
-  if (waitpid(pid, &status, 0) < 0) return -1;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 std::string ReadText(const fs::path& path) {
@@ -139,7 +118,7 @@ std::shared_ptr<const NativeModel> NativeModel::Build(const Model& model) {
     std::vector<std::string> args{compiler};
     for (const char* flag : kFlags) args.push_back(flag);
     args.insert(args.end(), {"-o", temporary.string(), source.string()});
-    int status = RunCompiler(args, log);
+    int status = RunProgram(args, log.string());
     std::string messages = ReadText(log);
     fs::remove(log, ec);
     if (status != 0) {

@@ -11,7 +11,6 @@ using Catch::Matchers::StartsWith;
 
 namespace {
 const std::string kRun = SKIDFLOW_DIAGRAM_RUN;
-const std::string kDot = SKIDFLOW_DIAGRAM_DOT;
 const std::string kExample = SourcePath("cases/examples/spring_mass_damper.json");
 }  // namespace
 
@@ -113,32 +112,6 @@ TEST_CASE("diagram_run --linear-solver: KLU and the small LU give the same stop"
     const double x = value.at("value").get<double>(), y = jb.at("final_values").at(name).at("value").get<double>();
     CHECK(std::abs(x - y) <= 1e-6 * std::max(1.0, std::abs(y)));
   }
-}
-
-TEST_CASE("diagram_dot draws a case in the flow-diagram style", "[cli]") {
-  CommandResult r = RunCommand(kDot + " " + kExample);
-  REQUIRE(r.status == 0);
-  CHECK_THAT(r.out, StartsWith("digraph skidflow {"));
-  CHECK_THAT(r.out, Contains("subgraph cluster_0") && Contains("subgraph cluster_1") && Contains("style=dashed"));
-  CHECK_THAT(r.out, Contains("shape=triangle") && Contains("shape=box"));
-  CHECK_THAT(r.out, Contains("XDD = (F - C*X - D*XD)/M"));
-  // A diagram alone draws too: its inputs are open.
-  CommandResult d = RunCommand(kDot + " " + SourcePath("diagrams/examples/spring_mass_damper.json"));
-  CHECK(d.status == 0);
-  CHECK_THAT(d.out, Contains("\"in::F\""));
-}
-
-TEST_CASE("diagram_dot renders SVG when graphviz is installed", "[cli]") {
-  if (RunCommand("command -v dot").status != 0) {
-    WARN("graphviz's dot is not installed; SVG rendering not tested");
-    return;
-  }
-  std::string svg = WriteTemp("d.svg", "");
-  CommandResult r = RunCommand(kDot + " " + kExample + " -o " + svg);
-  REQUIRE(r.status == 0);
-  std::ifstream in(svg);
-  std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  CHECK_THAT(content, Contains("<svg"));
 }
 
 TEST_CASE("the spin-up case runs and plot_mu_slip.py draws its mu-slip curve", "[cli][flywheel]") {
