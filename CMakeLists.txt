@@ -47,6 +47,10 @@ add_executable(diagram_run tools/diagram_run.cpp)
 target_link_libraries(diagram_run PRIVATE skidflow_engine CLI11::CLI11)
 target_compile_options(diagram_run PRIVATE ${SKIDFLOW_WARNINGS})
 
+add_executable(diagram_linearize tools/diagram_linearize.cpp)
+target_link_libraries(diagram_linearize PRIVATE skidflow_engine CLI11::CLI11)
+target_compile_options(diagram_linearize PRIVATE ${SKIDFLOW_WARNINGS})
+
 add_executable(diagram_dot tools/diagram_dot.cpp)
 target_link_libraries(diagram_dot PRIVATE skidflow_engine CLI11::CLI11)
 target_compile_options(diagram_dot PRIVATE ${SKIDFLOW_WARNINGS})

@@ -5,7 +5,8 @@ target_link_libraries(skidflow_test_main PUBLIC skidflow_engine Catch2::Catch2 E
 target_compile_definitions(skidflow_test_main PUBLIC
   SKIDFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SKIDFLOW_DIAGRAM_RUN="$<TARGET_FILE:diagram_run>"
-  SKIDFLOW_DIAGRAM_DOT="$<TARGET_FILE:diagram_dot>")
+  SKIDFLOW_DIAGRAM_DOT="$<TARGET_FILE:diagram_dot>"
+  SKIDFLOW_DIAGRAM_LINEARIZE="$<TARGET_FILE:diagram_linearize>")
 
 add_executable(skidflow_tests
   core/units_test.cpp
@@ -18,6 +19,7 @@ add_executable(skidflow_tests
   diagrams/repository_test.cpp
   run/trim_metrics_test.cpp
   run/native_test.cpp
+  run/linearize_test.cpp
   model/jacobian_pattern_test.cpp
   solvers/sundials_kernels_test.cpp
   solvers/small_lu_test.cpp
@@ -34,10 +36,11 @@ add_executable(skidflow_tests
   blocks/switching_test.cpp
   tools/cli_test.cpp
   tools/diagram_dot_test.cpp
+  tools/diagram_linearize_test.cpp
   tools/twin_test.cpp
 )
 target_link_libraries(skidflow_tests PRIVATE skidflow_test_main skidflow_twin)
-add_dependencies(skidflow_tests diagram_run diagram_dot)
+add_dependencies(skidflow_tests diagram_run diagram_dot diagram_linearize)
 # Natively compiled models are cached inside the build tree, not in the user's cache.
 catch_discover_tests(skidflow_tests PROPERTIES ENVIRONMENT "SKIDFLOW_CACHE_DIR=${CMAKE_BINARY_DIR}/native_cache")
 
