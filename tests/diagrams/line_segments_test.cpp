@@ -1,0 +1,86 @@
+// The control line of N segments (tools/line_segments.py, the report's ten-element check of
+// §II.4.C) against the continuous tube and against option c, through their linear models.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <fstream>
+#include <numbers>
+
+#include "engine/run/linearize.h"
+#include "engine/run/modal_analysis.h"
+#include "tests/test_support.h"
+
+using namespace skidflow;
+using namespace skidflow::test;
+using Catch::Matchers::WithinRel;
+
+namespace {
+
+// Option c's fluid and tube (diagrams/hydraulics/line_option_c.json): bulk modulus of the fluid
+// in the elastic tube BBL = B/(1 + B*DBLT/EBL), density RHO, length SBL.
+const double kBBL = 218000.0 / (1 + 218000.0 * 6.13 / 30e6);
+const double kRho = 0.0307 / 386.08858;
+const double kSBL = 191.0;
+const double kC = std::sqrt(kBBL / kRho);  // speed of sound, in/s
+
+// The diagram tools/line_segments.py writes for n segments, as a file.
+std::string GeneratedLine(int n) {
+  CommandResult r = RunCommand(SourcePath("tools/line_segments.py") + " " + std::to_string(n));
+  REQUIRE(r.status == 0);
+  return WriteTemp("line_n" + std::to_string(n) + ".json", r.out);
+}
+
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// The line alone, closed at both ends: the valve ports shut (ACV1 = ACV2 = 0, open inputs at
+// zero) and the brake inlet orifice shut (AB0 = 0), at rest at return pressure.
+Mode LowestLineMode(const std::string& diagram_path) {
+  std::string case_path = WriteTemp("line_case.json", R"({"name": "line", "title": "line alone, closed ends",
+    "modules": [{"instance": "line", "diagram": ")" + diagram_path + R"(", "parameters": {"AB0": 0}}],
+    "run": {"t_end": 1}})");
+  LinkOptions options;
+  options.open_inputs = true;
+  Model model = Link(LoadCase(case_path), options);
+  std::vector<double> x(static_cast<std::size_t>(model.num_states()), 0.0);
+  model.InitialState(x.data());
+  LinearModel lin = Linearize(model, 0.0, x, {}, {});
+  for (const Mode& m : Modes(lin))
+    if (m.oscillatory) return m;
+  FAIL("no oscillatory mode");
+  return Mode{};
+}
+
+}  // namespace
+
+TEST_CASE("the committed ten-segment line is what tools/line_segments.py writes", "[linearize][hydraulics]") {
+  CHECK(ReadText(GeneratedLine(10)) == ReadText(SourcePath("diagrams/hydraulics/line_option_n10.json")));
+}
+
+TEST_CASE("option c's closed-end mode is the tube's fundamental c/(2 SBL)", "[linearize][hydraulics]") {
+  // By construction (eqs 2.43-2.44: each end volume VBL = 2*ABL*SBL/pi^2). The laminar loss
+  // damps it but leaves its natural frequency |lambda| alone (one slug, one spring).
+  Mode m = LowestLineMode(SourcePath("diagrams/hydraulics/line_option_c.json"));
+  CHECK_THAT(m.frequency_hz, WithinRel(kC / (2 * kSBL), 1e-6));
+  CHECK(m.module == "line");
+}
+
+TEST_CASE("the N-segment line's first closed-end mode rises to c/(2 SBL) as N grows", "[linearize][hydraulics]") {
+  // A lumped line of N slugs between N+1 nodes (half volumes at the ends) has its first mode
+  // at f_N = (N c/(pi SBL)) sin(pi/(2N)). Each slug's laminar resistance is in proportion to
+  // its inertance, so the damping is proportional and |lambda| is f_N exactly.
+  double previous = 0.0;
+  for (int n : {1, 2, 5, 10, 20}) {
+    INFO(n << " segments");
+    std::string path = n == 10 ? SourcePath("diagrams/hydraulics/line_option_n10.json") : GeneratedLine(n);
+    Mode m = LowestLineMode(path);
+    const double expected = n * kC / (std::numbers::pi * kSBL) * std::sin(std::numbers::pi / (2 * n));
+    CHECK_THAT(m.frequency_hz * 2 * std::numbers::pi, WithinRel(2 * std::numbers::pi * expected, 1e-6));
+    CHECK(m.frequency_hz > previous);
+    CHECK(m.frequency_hz < kC / (2 * kSBL));
+    previous = m.frequency_hz;
+  }
+  // The report's ten elements come within 0.5 % of the continuous tube.
+  CHECK(previous > 0.995 * kC / (2 * kSBL));
+}
