@@ -33,15 +33,16 @@ Stop RunF111(const std::string& variant, int surface, const std::function<void(C
   return s;
 }
 
-// The shortest stop physics allows from 140 kt to 1 ft/s, in ft: the tire at the top of its
-// friction curve all the way (MU0, an upper bound of the runway's friction), with the load on
-// the tire reduced by lift and the aerodynamic drag helping, thrust opposing. With
-// a(v) = (A + k*v^2)/WAT, A = MU0*(WGEAR + WWV*g) - FTH, k = CAD - MU0*CAL:
+// The shortest stop physics allows from 140 kt to 1 ft/s, in ft: both braked main tires at the
+// top of their friction curve all the way (MU0, an upper bound of the runway's friction), each
+// with its gear's load less its share of the lift, the airplane's aerodynamic drag helping,
+// its thrust opposing, on the airplane's mass (eq 3a.13). With a(v) = (A + k*v^2)/WAT,
+// A = 2*MU0*(WGEAR + WWV*g) - FTH, k = CAD - 2*MU0*CAL*WGEAR/WAC:
 // x = WAT/(2k) * ln((A + k*V0^2)/(A + k*V1^2)) (the airplane diagram's values).
 double DistanceBound(double mu0) {
-  const double wgear = 26500, wwv = 1.667, wat = wgear / kG + wwv;
-  const double cal = 0.3 * wgear / (kVref * kVref), cad = 0.08 * wgear / (kVref * kVref), fth = 0.02 * wgear;
-  const double a = mu0 * (wgear + wwv * kG) - fth, k = cad - mu0 * cal, v0 = kVref, v1 = 12.0;
+  const double wac = 60000, wgear = 26500, wwv = 1.667, wat = wac / kG;
+  const double cal = 0.3 * wac / (kVref * kVref), cad = 0.08 * wac / (kVref * kVref), fth = 0.02 * wac;
+  const double a = 2 * mu0 * (wgear + wwv * kG) - fth, k = cad - 2 * mu0 * cal * wgear / wac, v0 = kVref, v1 = 12.0;
   return wat / (2 * k) * std::log((a + k * v0 * v0) / (a + k * v1 * v1)) / 12.0;
 }
 
@@ -58,8 +59,10 @@ void CheckPhysics(const Stop& s, double mu0, bool antiskid) {
 }  // namespace
 
 TEST_CASE("F-111 flywheel stops: the physical bound on the shortest stop", "[f111]") {
-  // Hand check of the bound itself at MU0 = 0.8: about 1240 ft.
-  CHECK_THAT(DistanceBound(0.8), WithinAbs(1240.0, 5.0));
+  // Hand check of the bound itself at MU0 = 0.8: at the deceleration without lift, A/WAT, held
+  // constant, V0^2/(2*A/WAT) = 1233 ft; the lift's relief outweighs the drag's help (k < 0),
+  // so the deceleration at speed is lower and the exact bound longer: 1365 ft.
+  CHECK_THAT(DistanceBound(0.8), WithinAbs(1365.0, 5.0));
 }
 
 TEST_CASE("F-111 flywheel, modulated, dry and wet", "[f111]") {

@@ -16,8 +16,9 @@ namespace {
 
 constexpr double kG = 386.08858;
 constexpr double kWgear = 26500, kLfrac = 0.3, kVref = 140 * 1852 / 0.0254 / 3600;  // in/s
-constexpr double kWwv = 1.667, kFrt = 35000, kSrt = 4.64;
-const double kCt = 0.5 * kFrt / kSrt, kDt2 = 0.5 * kFrt / (kSrt * kSrt);
+constexpr double kWac = 60000, kWwv = 1.667, kFrt = 35000, kSrt = 4.64;
+// Eq 3a.16 at the rated pressure (PT = PTR): C = FRT/SRT.
+const double kCt = kFrt / kSrt;
 // Air spring table of diagrams/airplane_flywheel.json (block 3a.3a).
 const std::vector<double> kStroke = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 14.5, 15};
 const std::vector<double> kAirForce = {7825.4, 8417.2, 9097.1, 9886.1, 10812.2, 11913.5, 13243.9, 14881.6, 16944.2,
@@ -69,16 +70,32 @@ TEST_CASE("flywheel airplane equations at hand-computed points", "[flywheel][equ
   // 3a.4: deflection 3 in; off the ground 0.
   CHECK(eval("3a.4", {{"ZGO", 0.0}, {"ZWM", -3.0}}) == 3.0);
   CHECK(eval("3a.4", {{"ZGO", 0.0}, {"ZWM", 1.0}}) == 0.0);
-  // 3a.15: 3*(3771.6 + 812.8*3) = 18630.5 lbf (CT = 0.5*35000/4.64, DT2 = 0.5*35000/4.64^2).
-  CHECK_THAT(eval("3a.15", {{"SM", 3.0}}), WithinRel(3 * (kCt + kDt2 * 3), 1e-12));
+  // 3a.15: at rest the rated deflection carries the rated load, S*C = 4.64*35000/4.64 (3a.16);
+  // moving, the damping DT*S*SD with DT = 2*0.1*1.667*sqrt(7543/1.667)/4.64 = 4.8335 lbf*s/in^2
+  // (3a.17-3a.19): at S = 3 in, SD = 10 in/s, 3*(7543.1 + 48.335) = 22774 lbf.
+  CHECK_THAT(eval("3a.15", {{"SM", kSrt}, {"SMD", 0.0}}), WithinRel(kFrt, 1e-12));
+  const double dt = 2 * 0.1 * kWwv * std::sqrt(kCt / kWwv) / kSrt;
+  CHECK_THAT(dt, WithinRel(4.8335, 1e-4));
+  CHECK_THAT(eval("3a.15", {{"SM", 3.0}, {"SMD", 10.0}}), WithinRel(3 * (kCt + dt * 10), 1e-12));
+  // Eq 3a.16's pressure ratio: at half the rated pressure, half the spring rate.
+  {
+    LinkOptions options;
+    options.open_inputs = true;
+    options.overrides.push_back(ParseSetArgument("PT=75"));
+    Model half = Link(SingleDiagramCase(SourcePath("diagrams/airplane_flywheel.json")), options);
+    CHECK_THAT(half.EvaluateBlock(BlockById(half, "3a.15"), {{"SM", 3.0}, {"SMD", 0.0}}), WithinRel(3 * kCt / 2, 1e-12));
+  }
   // 3a.6: a tire pulls never: max(0, ...).
-  CHECK(eval("3a.6", {{"FNS", 100.0}, {"SMD", -1e6}}) == 0.0);
+  CHECK(eval("3a.6", {{"FNT", -100.0}}) == 0.0);
   // 3a.7: (20000 - 19000)/1.667 - g.
   CHECK_THAT(eval("3a.7", {{"FNM", 20000.0}, {"FVM", 19000.0}}), WithinRel(1000.0 / kWwv - kG, 1e-12));
-  // 3a.10: lift at VREF is LFRAC of the gear load: 0.3*26500 = 7950 lbf.
-  CHECK_THAT(eval("3a.10", {{"VF", kVref}}), WithinRel(kLfrac * kWgear, 1e-9));
-  // 3a.13 with HOLDV = 0: (530 - 2120 - 5000)/(26500/g + 1.667).
-  CHECK_THAT(eval("3a.13", {{"FAD", 2120.0}, {"FDRAG", 5000.0}}), WithinRel((0.02 * kWgear - 2120 - 5000) / (kWgear / kG + kWwv), 1e-12));
+  // 3a.10: the airplane's lift at VREF is LFRAC of its weight, 0.3*60000 = 18000 lbf; the
+  // gear's share for 3a.12 is WGEAR/WAC of it, 7950 lbf.
+  CHECK_THAT(eval("3a.10", {{"VF", kVref}}), WithinRel(kLfrac * kWac, 1e-9));
+  CHECK_THAT(eval("3a.10g", {{"FAL", kLfrac * kWac}}), WithinRel(kLfrac * kWgear, 1e-12));
+  // 3a.13 with HOLDV = 0, the seed's "W_AT is the airplane mass" against both braked mains:
+  // (1200 - 2120 - 2*5000)/(60000/g).
+  CHECK_THAT(eval("3a.13", {{"FAD", 2120.0}, {"FDRAG", 5000.0}}), WithinRel((0.02 * kWac - 2120 - 2 * 5000) / (kWac / kG), 1e-12));
 }
 
 TEST_CASE("wheel and runway equations at hand-computed points", "[flywheel][equations]") {
@@ -116,10 +133,10 @@ TEST_CASE("wheel and runway equations at hand-computed points", "[flywheel][equa
 TEST_CASE("the airplane starts in static equilibrium on its strut and tire", "[flywheel]") {
   // At VREF the gear carries WGEAR - lift = 26500 - 7950 = 18550 lbf on the strut and that plus
   // the unsprung weight (1.667*g = 643.6 lbf) on the tire. Hand: the stroke where the air
-  // spring table gives 18550 lbf; the deflection solving S*(CT + DT2*S) = 19193.6 lbf.
+  // spring table gives 18550 lbf; the deflection solving S*CT = 19193.6 lbf (3a.15 at rest).
   RunResult r = RunCaseText(TireCase("free rolling", "", 0.05), {"airplane.HOLDV=1"});
   const double strut = kWgear * (1 - kLfrac), tire = strut + kWwv * kG;
-  const double deflection = (-kCt + std::sqrt(kCt * kCt + 4 * kDt2 * tire)) / (2 * kDt2);
+  const double deflection = tire / kCt;
   CHECK_THAT(Column(r, "FVM").front(), WithinRel(strut, 1e-6));
   CHECK_THAT(Column(r, "FNM").front(), WithinRel(tire, 1e-6));
   CHECK_THAT(Column(r, "ZSM").front(), WithinRel(StrokeFor(strut), 1e-6));
