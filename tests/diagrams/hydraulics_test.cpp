@@ -63,13 +63,16 @@ TEST_CASE("metering valve equations at hand-computed points", "[hydraulics][equa
   // 2.2: 1e-3 in/psi * (1000 - 980) = 0.02 in.  2.3: (0.02 - 0.01)/0.005 = 2 in/s.
   CHECK_THAT(eval("2.2", {{"PCOM", 1000.0}, {"PMV", 980.0}}), WithinRel(0.02, 1e-12));
   CHECK_THAT(eval("2.3", {{"XMVC", 0.02}, {"XMV", 0.01}}), WithinRel(2.0, 1e-12));
-  // 2.7: at centre (0 - -0.06)/(0.05 + 0.06) = 0.5455 of 0.01 in^2; 2.8 the same; at +0.05
-  // the supply is full and the return (0.06 - 0.05)/0.11 = 0.0909 open.
-  CHECK_THAT(eval("2.7", {{"XMV", 0.0}}), WithinRel(0.01 * 0.06 / 0.11, 1e-12));
-  CHECK_THAT(eval("2.8", {{"XMV", 0.0}}), WithinRel(0.01 * 0.06 / 0.11, 1e-12));
+  // 2.7-2.8, closed centre (S = +0.06 in, the areas' travel): at centre both ports shut, so no
+  // flow passes from supply to return at the steady point; at the stop +0.05 the supply has
+  // its largest area, 0.012*0.05/0.06 = 0.01 in^2, and the return is shut; at -0.05 the reverse.
+  CHECK(eval("2.7", {{"XMV", 0.0}}) == 0.0);
+  CHECK(eval("2.8", {{"XMV", 0.0}}) == 0.0);
   CHECK_THAT(eval("2.7", {{"XMV", 0.05}}), WithinRel(0.01, 1e-12));
-  CHECK_THAT(eval("2.8", {{"XMV", 0.05}}), WithinRel(0.01 * 0.01 / 0.11, 1e-12));
-  CHECK(eval("2.8", {{"XMV", 0.07}}) == 0.0);
+  CHECK(eval("2.8", {{"XMV", 0.05}}) == 0.0);
+  CHECK_THAT(eval("2.8", {{"XMV", -0.05}}), WithinRel(0.01, 1e-12));
+  CHECK(eval("2.7", {{"XMV", -0.05}}) == 0.0);
+  CHECK_THAT(eval("2.7", {{"XMV", 0.025}}), WithinRel(0.012 * 0.025 / 0.06, 1e-12));
   // 2.9: 0.61*0.005*sqrt(2/rho)*2000/(2000^2 + 0.2^2)^(1/4) = 0.61*0.005*158.6*44.72 = 21.63 in^3/s.
   double c = kCd * 0.005 * std::sqrt(2 / kRho);
   CHECK_THAT(eval("2.9", {{"AMVS", 0.005}, {"PMV", 1000.0}}), WithinRel(Orifice(c, 2000.0), 1e-12));
