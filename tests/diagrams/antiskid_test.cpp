@@ -164,7 +164,9 @@ TEST_CASE("two-stage valve: step response and bandwidth with the F-111 line and 
   }
   double rise = t90 - t10;
   // Frequency response of PB to a 2 mA current sine about 20 mA: the -3 dB frequency.
-  std::vector<double> freqs = {2, 5, 10, 20, 40, 80, 160}, ratio;
+  // (0.5 cps first: with the brake's stack compliance, 1.4e-4 in^3/psi per line from Figure 6's
+  // slope ABPS*ABP/(CB1 + CBR), seven times the fluid's, the bandwidth is a few cps.)
+  std::vector<double> freqs = {0.5, 2, 5, 10, 20, 40, 80, 160}, ratio;
   for (double f : freqs) {
     double settle = 0.6, t_end = settle + 6.0 / f;
     RunResult r = RunCaseText(WithEnd(ChainCase("", "valve_two_stage", "current"), t_end),
@@ -174,13 +176,13 @@ TEST_CASE("two-stage valve: step response and bandwidth with the F-111 line and 
       if (ta[i] >= settle) { tt.push_back(ta[i]); pp.push_back(pa[i]); }
     ratio.push_back(FitSinusoid(tt, pp, 2 * kPi * f).amplitude / (30.0 * 2.0));
   }
-  CHECK_THAT(ratio.front(), WithinRel(1.0, 0.05));  // at 2 cps the gain is KPI's 30 psi/mA
+  CHECK_THAT(ratio.front(), WithinRel(1.0, 0.05));  // far below the bandwidth the gain is KPI's 30 psi/mA
   double bandwidth = 0;
   for (std::size_t i = 1; i < freqs.size() && bandwidth == 0; ++i)
     if (ratio[i] < std::sqrt(0.5))  // interpolate in log frequency
       bandwidth = freqs[i - 1] * std::pow(freqs[i] / freqs[i - 1], (ratio[i - 1] - std::sqrt(0.5)) / (ratio[i - 1] - ratio[i]));
   INFO("rise time 10-90 % " << rise * 1000 << " ms; -3 dB at " << bandwidth << " cps; gains " << ratio[0] << " " << ratio[1] << " "
-       << ratio[2] << " " << ratio[3] << " " << ratio[4] << " " << ratio[5] << " " << ratio[6]);
+       << ratio[2] << " " << ratio[3] << " " << ratio[4] << " " << ratio[5] << " " << ratio[6] << " " << ratio[7]);
   REQUIRE(bandwidth > 0);
   // A response whose step rises in t_r has a bandwidth near 0.35/t_r (first order; the
   // textbook rule); with the line's resonance in the loop, within a factor 3 of it.

@@ -18,7 +18,7 @@ namespace {
 constexpr double kABP = 13.3, kCBR = 5850, kCB1 = 6.2e5, kWBB = 138 / 386.08858;
 constexpr double kSB1 = 1.55 / 13.3, kFBR0 = 1330, kRBT = 6.25, kNR = 7;
 constexpr double kHB1 = 0.05, kHB2 = 0.95, kRBI = 4.40, kRBO = 8.25, kMUK = 0.15, kMUKP = 0.10;
-constexpr double kHOFC = 28.8, kHOFP = 0.20, kGFM = 1.5, kVFS = 0.1;
+constexpr double kHOFC = 28.8, kHOFP = 0.20, kGFM = 1.5, kVFS = 17, kVFR = kVFS / 10;
 const double kOmegaN = std::sqrt(kCB1 / kWBB);
 const double kDB1 = 0.01 * kCB1 / kOmegaN;
 
@@ -69,12 +69,15 @@ TEST_CASE("brake equations at hand-computed points", "[brake][equations]") {
   CHECK_THAT(eval("1.10", {{"VB", 0.5}}), WithinRel((0.10 + 0.05 * std::exp(-0.015)) * 0.5, 1e-12));
   // 1.9: TBT = 2*6.25*7*1000*0.1 = 8750 lbf*in.
   CHECK_THAT(eval("1.9", {{"FB", 1000.0}, {"MUBS", 0.1}}), WithinRel(8750.0, 1e-14));
-  // 1.4 (Figure 4): 0 at rest; 1.5 - 0.5*0.5 = 1.25 at half VFS; 1 beyond VFS; odd.
+  // 1.4 (Figure 4): 0 at rest; rising to GFM at VFR, 1.5*0.5 = 0.75 at half VFR; on the
+  // seed's line 1.5 - 0.5*0.5 = 1.25 at half VFS; 1 beyond VFS; odd.
   CHECK(eval("1.4", {{"XPD", 0.0}}) == 0.0);
+  CHECK_THAT(eval("1.4", {{"XPD", 0.5 * kVFR}}), WithinRel(0.75, 1e-14));
+  CHECK_THAT(eval("1.4", {{"XPD", kVFR}}), WithinRel(1.5 - 0.5 * 0.1, 1e-14));  // the line, below the rise's 1.5
   CHECK_THAT(eval("1.4", {{"XPD", 0.5 * kVFS}}), WithinRel(1.25, 1e-14));
   CHECK_THAT(eval("1.4", {{"XPD", -0.5 * kVFS}}), WithinRel(-1.25, 1e-14));
-  CHECK(eval("1.4", {{"XPD", 0.3}}) == 1.0);
-  CHECK(eval("1.4", {{"XPD", -0.3}}) == -1.0);
+  CHECK(eval("1.4", {{"XPD", 20.0}}) == 1.0);
+  CHECK(eval("1.4", {{"XPD", -20.0}}) == -1.0);
   // 1.5: 1e5*1*0.15*(0.05/4.40 + 1/8.25) = 1988.64 lbf.
   CHECK_THAT(eval("1.5", {{"TBT", 1e5}, {"GF", 1.0}}), WithinRel(1e5 * kMUK * (kHB1 / kRBI + 1 / kRBO), 1e-12));
   // 1.6: 28.8 + 0.2*1000 + 1e5*0.10*0.95/6.25 = 1748.8 lbf.
@@ -87,13 +90,8 @@ TEST_CASE("brake equations at hand-computed points", "[brake][equations]") {
   // 1.12a: 500*13.3 - 1000 - 1500 + 10 = 4160 lbf.
   CHECK_THAT(eval("1.12a", {{"PB", 500.0}, {"FB", 1000.0}, {"FBR", 1500.0}, {"FBB", 10.0}}),
              WithinRel(4160.0, 1e-12));
-  // 1.12b: 1.5*(28.8 + 200 + 1e5*(0.15*0.1325758 + 0.10*0.95/6.25)) = 5606.2 lbf.
-  CHECK_THAT(eval("1.12b", {{"PB", 1000.0}, {"TBT", 1e5}}),
-             WithinRel(kGFM * (kHOFC + kHOFP * 1000 + 1e5 * (kMUK * (kHB1 / kRBI + 1 / kRBO) + kMUKP * kHB2 / kRBT)), 1e-12));
-  // 1.12c: stuck (XPD = 0): friction balances FNET up to FSC; sliding: FKP + FOR.
-  CHECK(eval("1.12c", {{"XPD", 0.0}, {"FNET", 100.0}, {"FSC", 500.0}}) == 100.0);
-  CHECK(eval("1.12c", {{"XPD", 0.0}, {"FNET", 800.0}, {"FSC", 500.0}}) == 500.0);
-  CHECK(eval("1.12c", {{"XPD", 1.0}, {"FKP", 10.0}, {"FOR", 20.0}}) == 30.0);
+  // 1.12c: the friction terms, FKP + FOR.
+  CHECK(eval("1.12c", {{"FKP", 10.0}, {"FOR", 20.0}}) == 30.0);
   // 1.12: XPDD = (100 - 30)/WBB.
   CHECK_THAT(eval("1.12", {{"FNET", 100.0}, {"FFR", 30.0}}), WithinRel(70.0 / kWBB, 1e-12));
 }
@@ -122,9 +120,12 @@ TEST_CASE("brake static pressure-displacement has Figure 6's two slopes", "[brak
   CHECK_THAT(slope(300, 1500), WithinRel(kABP / (kCBR + kCB1), 0.01));
 }
 
-TEST_CASE("brake friction holds the piston until the seal friction is overcome", "[brake]") {
-  // With friction, the piston leaves the bottom once 13.3*(PB - 100) exceeds the static seal
-  // friction GFM*(HOFC + HOFP*PB) = 1.5*(28.8 + 0.2*105) = 75 lbf: at about 105.6 psi.
+TEST_CASE("brake friction is zero at rest (Figure 4): the piston leaves the bottom at the preload's pressure", "[brake]") {
+  // No static friction: the piston leaves the bottom once 13.3*PB exceeds FBR0 = 1330 lbf, at
+  // 100 psi (eq 1.16). Ramped at 30 psi/s with the wheel at rest (TBT = 0), it moves at
+  // 30*13.3/5850 = 0.068 in/s, inside GF's rise (VFR = 1.7 in/s), where the seal friction is a
+  // damper GFM*(28.8 + 0.2*100)/VFR = 43 lbf*s/in: 2.9 lbf = 0.22 psi of lag. XP = 0.001 in
+  // lies 0.001*CBR/ABP = 0.44 psi of spring travel further: 100.66 psi.
   std::string run = R"({"solver": "dopri5", "rtol": 1e-7, "atol": 1e-9, "t_end": 10},
     "record": {"signals": ["PB", "XP"], "interval": 0.005})";
   RunResult r = RunCaseText(BrakeCase(run), {"drive.PRAMP=300", "drive.TP=10"});
@@ -135,8 +136,8 @@ TEST_CASE("brake friction holds the piston until the seal friction is overcome",
       breakaway = pb[i];
       break;
     }
-  // XP = 0.001 in lies 0.001*CBR/ABP = 0.44 psi of spring travel past the breakaway point.
-  CHECK_THAT(breakaway, WithinAbs(105.6 + 0.44, 1.5));
+  // Sampled every 0.15 psi of ramp: half a sample and the damper's estimate each way.
+  CHECK_THAT(breakaway, WithinAbs(100.66, 0.3));
 }
 
 TEST_CASE("brake axial natural frequency is sqrt(CB1/WBB)", "[brake]") {
@@ -171,23 +172,22 @@ TEST_CASE("brake steady torque equals eq 1.9 with the steady forces", "[brake]")
     CHECK_THAT(FinalValue(r, "FB"), WithinRel(fb, 1e-6));
     CHECK_THAT(FinalValue(r, "TBT"), WithinRel(2 * kRBT * kNR * fb * mubs, 1e-6));
   }
-  SECTION("with friction, applied from rest: FB lies below the frictionless value by up to the static friction") {
-    // Applied over 1 s from 0 psi and held: the piston comes to rest held by friction, so
-    // PB*ABP - FBR - FSC <= FB <= PB*ABP - FBR, with FSC from eq 1.12b at the final torque.
+  SECTION("with friction, applied from rest: friction vanishes at rest, so FB creeps to the frictionless value") {
+    // Applied over 1 s from 0 psi and held 1 s: at 1000 psi the friction's normal force is
+    // 28.8 + 200 + TBT*(0.15*0.13258 + 0.10*0.95/6.25) = 3,860 lbf at TBT = 1.04e5 lbf*in, a
+    // damper GFM*N/VFR = 3,400 lbf*s/in inside GF's rise; on the stack's K = CB1 + CBR the
+    // creep's time constant is 5.5 ms, so after the 1 s hold FB is the frictionless one.
     RunResult r = RunCaseText(BrakeCase(run), {"drive.PRAMP=1000", "drive.TP=1", "drive.W0=100"});
-    double fb = FinalValue(r, "FB"), tbt = FinalValue(r, "TBT"), xp = FinalValue(r, "XP");
-    double fnet = 1000 * kABP - (kFBR0 + kCBR * xp);
-    double fsc = kGFM * (kHOFC + kHOFP * 1000 + tbt * (kMUK * (kHB1 / kRBI + 1 / kRBO) + kMUKP * kHB2 / kRBT));
-    CHECK(fb <= fnet * (1 + 1e-9));
-    CHECK(fb >= (fnet - fsc) * (1 - 1e-9));
+    double fb = FinalValue(r, "FB"), tbt = FinalValue(r, "TBT");
+    CHECK_THAT(fb, WithinRel(kCB1 * (StaticXp(1000) - kSB1), 1e-6));
     CHECK_THAT(tbt, WithinRel(2 * kRBT * kNR * fb * mubs, 1e-9));  // eq 1.9 holds at every instant
   }
 }
 
 TEST_CASE("brake friction neither chatters nor divides by zero as the wheel stops", "[brake]") {
   // 1000 psi held, wheel slowing linearly from 10 rad/s to rest over 1 s, then at rest: VB
-  // and XPD both go to zero. The piston must stay stuck (|XPD| < VSTICK = 0.001 in/s, FB
-  // constant), the torque follow eq 1.9 with eq 1.10's MUBS of the instantaneous VB (rising
+  // and XPD both go to zero. The piston, at its static point, must stay there (no net force
+  // acts on it, and Figure 4's friction is zero at rest: |XPD| < 0.001 in/s, FB constant), the torque follow eq 1.9 with eq 1.10's MUBS of the instantaneous VB (rising
   // as the lining slows, to 0 through the linear region |VB| < 1 in/s) without oscillation,
   // and no value turn NaN.
   std::string run = R"({"solver": "dopri5", "rtol": 1e-7, "atol": 1e-10, "t_end": 2},
@@ -243,4 +243,59 @@ TEST_CASE("brake torque response to sinusoidal pressure matches the linear singl
     double phase = std::remainder(q.phase - p.phase, 2 * M_PI);
     CHECK_THAT(phase, WithinAbs(std::arg(h), 2e-3));
   }
+}
+
+// The report's §II.4.A: its brake model driven by sinusoidal pressure, "the brake torque
+// oscillated in response to oscillating pressure at all frequencies up to 1000 cps", with the
+// phase lag of torque behind pressure 15-20 degrees at 10 cps, 40-50 at 100 cps, 110-150 at
+// 1000 cps, and the 1000 cps amplitude about 20 % of the 10 cps one. Here ±100 psi about
+// 1000 psi, the wheel at 100 rad/s (cases/brake_bench.json), friction on. VFS was identified
+// from the 10 cps lag alone (diagrams/brake.json); the rest is predicted and compared.
+TEST_CASE("brake torque responds to ±100 psi at 10, 100 and 1000 cps, against the report's §II.4.A", "[brake]") {
+  struct Response {
+    double gain, lag_deg;
+  };
+  auto respond = [](double cps) {
+    double w = 2 * M_PI * cps;
+    double t_end = 0.9 + 20.0 / cps;
+    std::string run = R"({"solver": "dopri5", "rtol": 1e-8, "atol": 1e-11, "max_step": )" + std::to_string(0.02 / cps) +
+                      R"(, "t_end": )" + std::to_string(t_end) + R"(},
+      "record": {"signals": ["PB", "TBT"], "interval": )" + std::to_string(0.01 / cps) + "}";
+    std::string initial = R"(, "initial": {"XP": )" + std::to_string(StaticXp(1000)) + "}";
+    RunResult r = RunCaseText(BrakeCase(run, initial), {"drive.P0=1000", "drive.P1=100", "drive.FP=" + std::to_string(cps),
+                                                       "drive.W0=100"});
+    std::vector<double> t, pb, tbt;
+    std::vector<double> ta = Column(r, "t"), pa = Column(r, "PB"), qa = Column(r, "TBT");
+    for (std::size_t i = 0; i < ta.size(); ++i)
+      if (ta[i] >= 0.9) { t.push_back(ta[i]); pb.push_back(pa[i]); tbt.push_back(qa[i]); }
+    Sinusoid p = FitSinusoid(t, pb, w), q = FitSinusoid(t, tbt, w);
+    double lag = -std::remainder(q.phase - p.phase, 2 * M_PI) * 180 / M_PI;
+    return Response{q.amplitude / p.amplitude, lag};
+  };
+  const Response r10 = respond(10), r100 = respond(100), r1000 = respond(1000);
+  const double mubs = 0.10 + 0.05 * std::exp(-0.03 * 625.0), k = kCB1 + kCBR;
+  const double static_gain = kABP * kCB1 / k * 2 * kRBT * kNR * mubs;  // lbf*in/psi, the frictionless 0 Hz gain
+  INFO("lags " << r10.lag_deg << ", " << r100.lag_deg << ", " << r1000.lag_deg << " deg; 1000/10 cps amplitude "
+               << r1000.gain / r10.gain);
+  // It responds at every frequency: at 10 cps nearly the static gain (cos of the lag), at
+  // 1000 cps more than 1 % of the 10 cps amplitude.
+  CHECK(r10.gain > 0.9 * static_gain);
+  CHECK(r100.gain > 0.1 * r10.gain);
+  CHECK(r1000.gain > 0.01 * r10.gain);
+  // 10 cps: the number VFS was identified from (17.5 degrees).
+  CHECK(r10.lag_deg > 15.0);
+  CHECK(r10.lag_deg < 20.0);
+  // 1000 cps: predicted, in the report's band.
+  CHECK(r1000.lag_deg > 110.0);
+  CHECK(r1000.lag_deg < 150.0);
+  // 100 cps: predicted outside the report's 40-50 degrees. The piston moves within GF's rise,
+  // where the friction is a damper c; the 10 cps lag gives c*w10 = tan(lag10)*(K - WBB*w10^2),
+  // and the same damper at 100 cps lags atan(10*c*w10/(K - WBB*w100^2)) (analytic, 76 degrees).
+  const double w10 = 2 * M_PI * 10, w100 = 2 * M_PI * 100;
+  const double cw10 = std::tan(r10.lag_deg * M_PI / 180) * (k - kWBB * w10 * w10);
+  CHECK_THAT(r100.lag_deg, WithinAbs(std::atan(10 * cw10 / (k - kWBB * w100 * w100)) * 180 / M_PI, 2.0));
+  // 1000 cps amplitude: a single mass on the stack's spring responds at most K/(WBB*w^2 - K)
+  // of its static gain whatever its friction (4.6 %), short of the report's 20 %.
+  const double w1000 = 2 * M_PI * 1000;
+  CHECK(r1000.gain / static_gain < k / (kWBB * w1000 * w1000 - k));
 }

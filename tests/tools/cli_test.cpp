@@ -99,10 +99,14 @@ TEST_CASE("diagram_run --evaluation native gives the interpreted run's numbers",
 
 TEST_CASE("diagram_run --linear-solver: KLU and the small LU give the same stop", "[cli][lu]") {
   // Both factor the same Newton matrices exactly but for rounding, so the runs may part by
-  // rounding only: final values agree far inside the tolerance (rtol 1e-6). The hydraulics
-  // step under cvode (the case itself uses dopri5, which has no Newton matrix).
+  // rounding only: final values agree far inside the tolerance (1e-6 relative). The hydraulics
+  // step under cvode (the case itself uses dopri5, which has no Newton matrix), held applied
+  // to 0.45 s at rtol 1e-8: the closed-centre metering valve's regulation loop is lightly
+  // damped (about 0.025 with its estimated TMV and KMV) and at rtol 1e-6 cvode leaves it
+  // jittering by 0.05 psi where dopri5 at 1e-9 shows it settled; after the release at 0.5 s
+  // the piston bottoms (eq 1.8) and the impact's ringing parts two runs by more than rounding.
   std::string a = WriteTemp("small_lu.json", ""), b = WriteTemp("klu.json", "");
-  const std::string c = SourcePath("cases/hydraulics_step.json") + " --solver cvode";
+  const std::string c = SourcePath("cases/hydraulics_step.json") + " --solver cvode --t-end 0.45 --rtol 1e-8 --atol 1e-10";
   REQUIRE(RunCommand(kRun + " " + c + " --linear-solver small_lu --summary " + a).status == 0);
   REQUIRE(RunCommand(kRun + " " + c + " --linear-solver klu --summary " + b).status == 0);
   std::ifstream sa(a), sb(b);

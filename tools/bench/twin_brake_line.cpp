@@ -16,8 +16,8 @@ const double DB2 = ETAB * CB2 / std::sqrt(CB1 / WBB);
 constexpr double CBB = CB1, SBB = 0;
 const double DBB = ETAB * CBB / std::sqrt(CBB / WBB);
 constexpr double HB1 = 0.05, HB2 = 1 - HB1, HOFC = 28.8, HOFP = 0.20, MUK = 0.15, MUKP = 0.10, GFM = 1.50;
-constexpr double VFS = 0.1, RBI = 4.40, RBT = 6.25, RBO = 8.25, RBP = RBT, NR = 7;
-constexpr double MUB1 = 0.15, MUB2 = 0.10, KB = 0.03, VBR = 1, VSTICK = VFS / 100, TSTICK = 1e-4;
+constexpr double VFS = 17, VFR = VFS / 10, RBI = 4.40, RBT = 6.25, RBO = 8.25, RBP = RBT, NR = 7;
+constexpr double MUB1 = 0.15, MUB2 = 0.10, KB = 0.03, VBR = 1;
 // diagrams/hydraulics/line_option_c.json
 constexpr double PR = 50, CD = 0.61, RHO = 0.0307 / kG, DPL = 0.2, B = 218000, EBL = 30e6, DBLT = 6.13;
 constexpr double BBL = B / (1 + B * DBLT / EBL), ABL = 0.0395, SBL = 191;
@@ -49,14 +49,13 @@ void BrakeLineTwin::Derivative(double /*t*/, const double* x, double* xdot) {
   const double VB = RBT * wb_;
   const double MUBS = (MUB2 + (MUB1 - MUB2) * std::exp(-KB * std::abs(VB))) * std::clamp(VB / VBR, -1.0, 1.0);
   const double TBT = 2 * RBT * NR * FB * MUBS;
-  const double GF = std::abs(XPD) >= VFS ? Sign(XPD) : Sign(XPD) * (GFM - (GFM - 1) * std::abs(XPD) / VFS);
+  const double GF = std::abs(XPD) >= VFS ? Sign(XPD) : Sign(XPD) * std::min(GFM * std::abs(XPD) / VFR, GFM - (GFM - 1) * std::abs(XPD) / VFS);
   const double FKP = std::abs(TBT) * GF * MUK * (HB1 / RBI + 1 / RBO);
   const double FOR = GF * (HOFC + HOFP * PB + std::abs(TBT) * MUKP * HB2 / RBP);
   const double FBR = FBR0 + CBR * XP;
   const double FBB = XP <= SBB ? -CBB * (XP - SBB) - DBB * XPD : 0;
   const double FNET = PB * ABP - FB - FBR + FBB;
-  const double FSC = GFM * (HOFC + HOFP * PB + std::abs(TBT) * (MUK * (HB1 / RBI + 1 / RBO) + MUKP * HB2 / RBP));
-  const double FFR = std::abs(XPD) < VSTICK ? std::clamp(FNET + WBB * XPD / TSTICK, -FSC, FSC) : FKP + FOR;
+  const double FFR = FKP + FOR;
   // Line option c, eqs 2.12-2.24c as in diagrams/hydraulics/line_option_c.json.
   const double QCV1 = Orifice(CD * acv1_ * std::sqrt(2 / RHO), pmv_ - PCV);
   const double QCV2 = 0.0;  // the return port is shut
