@@ -27,7 +27,7 @@ add_executable(skidflow_tests
   diagrams/hydraulics_test.cpp
   diagrams/flywheel_test.cpp
   diagrams/antiskid_test.cpp
-  diagrams/line_segments_test.cpp
+  diagrams/module_modes_test.cpp
   cases/f111_flywheel_test.cpp
   blocks/sources_test.cpp
   blocks/function_test.cpp

@@ -29,6 +29,42 @@ std::vector<int> AccumulatorStates(const LinearModel& lin) {
   return out;
 }
 
+namespace {
+
+// Balances A in place by a diagonal similarity D^-1 A D with powers of two (Parlett and
+// Reinsch 1969, LAPACK's xGEBAL without its permutations), so that each state's row and column
+// have similar norms. A model's states mix psi, in and rad/s, which leaves entries from 1e-3
+// to 1e10, and Eigen's EigenSolver does not balance: unbalanced, its eigenvalues lose digits
+// in proportion. Powers of two scale without rounding; eigenvalues and participation factors
+// are invariant under the similarity.
+void Balance(Eigen::MatrixXd& a) {
+  const Eigen::Index n = a.rows();
+  constexpr double kRadix = 2.0;
+  for (bool converged = false; !converged;) {
+    converged = true;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      double column = 0.0, row = 0.0;
+      for (Eigen::Index j = 0; j < n; ++j)
+        if (j != i) {
+          column += std::abs(a(j, i));
+          row += std::abs(a(i, j));
+        }
+      if (column == 0.0 || row == 0.0) continue;
+      const double sum = column + row;
+      double f = 1.0;
+      for (double g = row / kRadix; column < g; column *= kRadix * kRadix) f *= kRadix;
+      for (double g = row * kRadix; column > g; column /= kRadix * kRadix) f /= kRadix;
+      if ((column + row) / f < 0.95 * sum) {
+        converged = false;
+        a.row(i) /= f;
+        a.col(i) *= f;
+      }
+    }
+  }
+}
+
+}  // namespace
+
 std::vector<Mode> Modes(const LinearModel& lin) {
   std::vector<int> dynamic;  // indices into lin.states of the states the modes are made of
   {
@@ -42,14 +78,15 @@ std::vector<Mode> Modes(const LinearModel& lin) {
   Eigen::MatrixXd A(n, n);
   for (Eigen::Index i = 0; i < n; ++i)
     for (Eigen::Index j = 0; j < n; ++j) A(i, j) = lin.A(dynamic[static_cast<std::size_t>(i)], dynamic[static_cast<std::size_t>(j)]);
+  Balance(A);
   Eigen::EigenSolver<Eigen::MatrixXd> solver(A, true);
   if (solver.info() != Eigen::Success) throw std::runtime_error("the eigenvalues of A did not converge");
   const Eigen::MatrixXcd V = solver.eigenvectors();
-  // Left eigenvectors as the rows of V^-1; a defective A (repeated eigenvalues without a full
-  // set of eigenvectors) makes V singular, and its participation factors are then not defined.
-  Eigen::FullPivLU<Eigen::MatrixXcd> lu(V);
-  const bool invertible = lu.isInvertible();
-  const Eigen::MatrixXcd W = invertible ? Eigen::MatrixXcd(lu.inverse()) : Eigen::MatrixXcd::Zero(n, n);
+  // Left eigenvectors as the rows of V^-1. Even balanced, V may be badly conditioned without
+  // being singular: no rank test, just the inverse; a defective A (repeated eigenvalues without a full set of eigenvectors) makes V singular,
+  // the inverse not finite, and the participation factors undefined.
+  const Eigen::MatrixXcd W = Eigen::PartialPivLU<Eigen::MatrixXcd>(V).inverse();
+  const bool invertible = W.allFinite();
   for (Eigen::Index i = 0; i < n; ++i) {
     const std::complex<double> lambda = solver.eigenvalues()(i);
     if (lambda.imag() < 0.0) continue;  // its conjugate stands for the pair
@@ -62,7 +99,7 @@ std::vector<Mode> Modes(const LinearModel& lin) {
     double total = 0.0;
     std::vector<double> p(static_cast<std::size_t>(n));
     for (Eigen::Index k = 0; k < n; ++k) {
-      p[static_cast<std::size_t>(k)] = invertible ? std::abs(V(k, i) * W(i, k)) : std::abs(V(k, i));
+      p[static_cast<std::size_t>(k)] = invertible ? std::abs(V(k, i) * W(i, k)) : 0.0;
       total += p[static_cast<std::size_t>(k)];
     }
     std::map<std::string, double> by_module;

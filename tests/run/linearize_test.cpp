@@ -150,3 +150,38 @@ TEST_CASE("an unknown input or output signal is refused by name", "[linearize][b
   REQUIRE_THROWS_WITH(Linearize(model, 0.0, x, {"FF"}, {"Y"}),
                       Contains("--input FF: no signal 'FF' in the case") && Contains("--output Y: no signal 'Y' in the case"));
 }
+
+TEST_CASE("participation factors do not depend on the states' units", "[linearize]") {
+  // Participation factors are invariant under a change of each state's scale (x -> S x,
+  // A -> S A S^-1), which a model's mix of psi, in and rad/s amounts to. Two oscillators
+  // coupled weakly, one of them expressed in units 1e8 times smaller.
+  LinearModel lin;
+  for (const char* name : {"a.X", "a.XD", "b.Y", "b.YD"}) {
+    LinearSignal s;
+    s.name = name;
+    s.instance = std::string(name).substr(0, 1);
+    lin.states.push_back(s);
+  }
+  lin.A.resize(4, 4);
+  lin.A << 0, 1, 0, 0,  //
+      -400, -2, 50, 0,  //
+      0, 0, 0, 1,       //
+      30, 0, -2500, -5;
+  Eigen::Vector4d scale(1.0, 1.0, 1e8, 1e8);
+  LinearModel scaled = lin;
+  scaled.A = scale.asDiagonal() * lin.A * scale.cwiseInverse().asDiagonal();
+  std::vector<Mode> plain = Modes(lin), rescaled = Modes(scaled);
+  REQUIRE(plain.size() == 2);
+  REQUIRE(rescaled.size() == 2);
+  for (std::size_t i = 0; i < 2; ++i) {
+    CHECK_THAT(rescaled[i].frequency_hz, WithinRel(plain[i].frequency_hz, 1e-9));
+    CHECK(rescaled[i].module == plain[i].module);
+    for (std::size_t k = 0; k < 4; ++k) {
+      CHECK(rescaled[i].participation[k].state == plain[i].participation[k].state);
+      CHECK_THAT(rescaled[i].participation[k].factor, WithinAbs(plain[i].participation[k].factor, 1e-6));
+    }
+  }
+  // The low mode (about sqrt(400)/(2 pi) = 3.2 Hz) is oscillator a's, the high one b's.
+  CHECK(plain[0].module == "a");
+  CHECK(plain[1].module == "b");
+}

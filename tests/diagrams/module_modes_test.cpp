@@ -1,5 +1,6 @@
-// The control line of N segments (tools/line_segments.py, the report's ten-element check of
-// §II.4.C) against the continuous tube and against option c, through their linear models.
+// The modules' modes from their linear models: the control line of N segments
+// (tools/line_segments.py, the report's ten-element check of §II.4.C) against the continuous
+// tube and option c, and the brake's axial mode against eq 1.12.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <fstream>
@@ -83,4 +84,30 @@ TEST_CASE("the N-segment line's first closed-end mode rises to c/(2 SBL) as N gr
   }
   // The report's ten elements come within 0.5 % of the continuous tube.
   CHECK(previous > 0.995 * kC / (2 * kSBL));
+}
+
+TEST_CASE("the brake's axial mode is the disc stack and return spring on the lumped mass", "[linearize][brake]") {
+  // diagrams/brake.json alone, not spinning (WB = 0: no torque, so no keyway friction, eq 1.5),
+  // the stack compressed (XP > SB1) and the piston moving faster than VFS (the seal friction
+  // GF = sign(XPD), eq 1.4, constant). Eq 1.12 is then linear: stiffness CB1 + CBR, mass WBB,
+  // natural frequency sqrt((CB1 + CBR)/WBB) = sqrt(625,850/(138/386.09)) = 1323 rad/s; the
+  // report gives 1315 rad/s for the stack alone, sqrt(CB1/WBB).
+  Model model = LinkDiagramFile("diagrams/brake.json");
+  model.mutable_y()[model.FindSignal("PB")] = 1000.0;
+  model.mutable_y()[model.FindSignal("WB")] = 0.0;
+  std::vector<double> x(static_cast<std::size_t>(model.num_states()), 0.0);
+  const double sb1 = 1.55 / 13.3, vfs = 17.0;
+  for (const auto& b : model.blocks()) {
+    if (b->info().output == "XP") x[static_cast<std::size_t>(b->state_index())] = sb1 + 0.01;
+    if (b->info().output == "XPD") x[static_cast<std::size_t>(b->state_index())] = 2 * vfs;
+  }
+  LinearModel lin = Linearize(model, 0.0, x, {}, {});
+  std::vector<Mode> modes = Modes(lin);
+  REQUIRE(modes.size() == 1);
+  const double wbb = 138.0 / 386.08858;
+  CHECK_THAT(modes[0].frequency_hz * 2 * std::numbers::pi, WithinRel(std::sqrt((6.2e5 + 5850.0) / wbb), 1e-6));
+  CHECK_THAT(modes[0].frequency_hz * 2 * std::numbers::pi, WithinRel(1315.0, 0.01));
+  // Its damping is the stack's own, ETAB = 0.01 of critical at sqrt(CB1/WBB) (DB1's source).
+  CHECK_THAT(modes[0].damping_ratio, WithinRel(0.01 / 2 * std::sqrt(6.2e5 / (6.2e5 + 5850.0)), 1e-6));
+  CHECK(modes[0].module == "");
 }
