@@ -22,9 +22,11 @@ import numpy as np
 
 
 def fit(t, y, omega):
+    """Amplitude, phase, and the RMS of what the sinusoid leaves unexplained."""
     a = np.column_stack([np.ones_like(t), np.sin(omega * t), np.cos(omega * t)])
     c, *_ = np.linalg.lstsq(a, y, rcond=None)
-    return math.hypot(c[1], c[2]), math.atan2(c[2], c[1])
+    residual = float(np.sqrt(np.mean((a @ c - y) ** 2)))
+    return math.hypot(c[1], c[2]), math.atan2(c[2], c[1]), residual, abs(c[0])
 
 
 def column(rows, header, name):
@@ -66,12 +68,19 @@ def main():
         t = column(rows, header, "t")
         keep = t >= args.settle
         w = 2 * math.pi * f
-        a_in, p_in = fit(t[keep], column(rows, header, args.input)[keep], w)
-        a_out, p_out = fit(t[keep], column(rows, header, args.output)[keep], w)
+        a_in, p_in, _, _ = fit(t[keep], column(rows, header, args.input)[keep], w)
+        a_out, p_out, residual, mean = fit(t[keep], column(rows, header, args.output)[keep], w)
+        # An output that does not follow the input (a stuck piston, a saturated valve) gives a
+        # tiny amplitude and a meaningless phase: say so rather than print them as a response.
+        if a_out <= 1e-9 * max(mean, a_in) or residual > a_out:
+            print(f"frequency_response: at {f:g} cps {args.output} does not follow {args.input}: amplitude "
+                  f"{a_out:.3g} about a mean of {mean:.3g}, {residual:.3g} RMS not sinusoidal at that "
+                  "frequency; its ratio and phase below mean nothing", file=sys.stderr)
         ratio = a_out / a_in
         first = first or ratio
         phase = math.degrees(math.remainder(p_out - p_in, 2 * math.pi))
-        print(f"{f:8g} {ratio:12.5g} {ratio / first:11.4f} {phase:10.2f}")
+        normalized = ratio / first if first else float("nan")
+        print(f"{f:8g} {ratio:12.5g} {normalized:11.4f} {phase:10.2f}")
 
 
 if __name__ == "__main__":
