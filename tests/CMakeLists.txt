@@ -13,8 +13,11 @@ add_executable(skidflow_tests
   expr/dimension_test.cpp
   model/scheduler_test.cpp
   solvers/solver_test.cpp
+  solvers/registry_test.cpp
+  solvers/cvode_errors_test.cpp
   spec/bad_input_test.cpp
   spec/case_test.cpp
+  spec/run_options_test.cpp
   diagrams/repository_test.cpp
   run/trim_metrics_test.cpp
   run/native_test.cpp

@@ -192,9 +192,7 @@ RunResult Simulation::Run() {
   }
   const int n = model_.num_states();
   System system(model_);
-  StepperSettings settings{run_.solver, run_.dt, run_.rtol, run_.atol, run_.max_step, run_.linear_solver,
-                            run_.rtol_relative_to};
-  std::unique_ptr<Stepper> stepper = MakeStepper(settings, n);
+  std::unique_ptr<Stepper> stepper = MakeStepper(run_, n);
 
   double t = run_.t_start;
   std::vector<double> x(n), f(n);

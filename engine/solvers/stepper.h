@@ -51,11 +51,14 @@ class Stepper {
   StepperStats stats_;
 };
 
+// What a stepper is asked for. These defaults are the run options' defaults (a case's "run"
+// without the key, diagram_run without the flag): engine/spec/run_options.h reads them from here.
+// Names are those of engine/solvers/registry.h.
 struct StepperSettings {
   std::string solver = "dopri5";
-  double dt = 0.0;       // rk4: the step; dopri5: the first step (0: automatic)
+  double dt = 0.0;       // rk4: the step; dopri5, cvode: the first step (0: automatic)
   double rtol = 1e-6, atol = 1e-9;
-  double max_step = 0.0;  // 0: unlimited
+  double max_step = 0.0;  // dopri5, cvode: 0 unlimited
   // cvode with a sparse Jacobian, the Newton matrix's factorization: "small_lu"
   // (engine/solvers/cvode/small_lu_solver.h), "klu" (SuiteSparse) or "auto" (small_lu up to kSmallLuLimit
   // states, engine/cvode_stepper.h).

@@ -4,4 +4,5 @@ skidflow_layer(skidflow_spec
     diagram.cpp
     metric_spec.cpp
     case.cpp
+    run_options.cpp
   DEPENDS skidflow_expr skidflow_solvers)

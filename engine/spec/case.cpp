@@ -4,7 +4,7 @@
 #include <cstdlib>
 #include <set>
 
-#include "engine/solvers/registry.h"
+#include "engine/spec/run_options.h"
 
 namespace skidflow {
 
@@ -31,15 +31,6 @@ void ReadOverrides(const Json& object, const Location& where, Diagnostics& d,
     }
     out.push_back(ValueOverride{it.key(), it.value(), at});
   }
-}
-
-double PositiveNumber(ObjectReader& r, const std::string& key, double fallback, bool allow_zero) {
-  double v = r.OptionalNumber(key, fallback);
-  if (!std::isfinite(v) || v < 0.0 || (!allow_zero && v == 0.0)) {
-    r.Problem(key, "expected a positive number");
-    return fallback;
-  }
-  return v;
 }
 
 }  // namespace
@@ -89,38 +80,17 @@ Case ParseCase(const Json& json, const std::string& path) {
   if (const Json* p = top.Get("initial")) ReadOverrides(*p, top.At("initial"), d, c.initial);
   if (const Json* run = top.Require("run")) {
     ObjectReader r(*run, top.At("run"), d);
-    r.AllowOnly({"solver", "t_start", "t_end", "dt", "rtol", "atol", "max_step", "stop", "evaluation",
-                 "linear_solver", "rtol_relative_to"});
-    c.run.solver = r.OptionalString("solver", "dopri5");
-    if (c.run.solver != "rk4" && c.run.solver != "dopri5" && c.run.solver != "cvode")
-      r.Problem("solver", "expected \"rk4\", \"dopri5\" or \"cvode\", got \"" + c.run.solver + "\"");
-    c.run.t_start = r.OptionalNumber("t_start", 0.0);
-    if (r.Require("t_end")) c.run.t_end = r.OptionalNumber("t_end", 1.0);
-    if (!(c.run.t_end > c.run.t_start)) r.Problem("t_end", "the end time must be after the start time");
-    c.run.dt = PositiveNumber(r, "dt", 0.0, true);
-    c.run.rtol = PositiveNumber(r, "rtol", 1e-6, false);
-    c.run.atol = PositiveNumber(r, "atol", 1e-9, false);
-    c.run.max_step = PositiveNumber(r, "max_step", 0.0, true);
-    if (c.run.solver == "rk4" && c.run.dt == 0.0 && r.ok())
-      r.Problem("dt", "the rk4 solver needs a step \"dt\"");
-    c.run.evaluation = r.OptionalString("evaluation", "interpreted");
+    r.AllowOnly(RunOptionKeys("run", {"stop"}));
+    ReadRunOptions(r, "run", c.run, c.record);
     c.run.evaluation_where = r.At("evaluation");
-    if (c.run.evaluation != "interpreted" && c.run.evaluation != "native")
-      r.Problem("evaluation", "expected \"interpreted\" or \"native\", got \"" + c.run.evaluation + "\"");
-    c.run.linear_solver = r.OptionalString("linear_solver", "auto");
-    if (!IsLinearSolverName(c.run.linear_solver))
-      r.Problem("linear_solver", "expected \"auto\", \"small_lu\" or \"klu\", got \"" + c.run.linear_solver + "\"");
-    c.run.rtol_relative_to = r.OptionalString("rtol_relative_to", "largest");
-    if (!IsRtolReferenceName(c.run.rtol_relative_to))
-      r.Problem("rtol_relative_to", "expected \"largest\" or \"current\", got \"" + c.run.rtol_relative_to + "\"");
     c.run.stop = r.OptionalString("stop");
     c.run.stop_where = r.At("stop");
   }
   if (const Json* record = top.Get("record")) {
     ObjectReader r(*record, top.At("record"), d);
-    r.AllowOnly({"signals", "interval"});
+    r.AllowOnly(RunOptionKeys("record", {"signals"}));
     c.record.where = r.where();
-    c.record.interval = PositiveNumber(r, "interval", 0.0, true);
+    ReadRunOptions(r, "record", c.run, c.record);
     if (const Json* s = r.Get("signals")) {
       if (!s->is_array()) r.Problem("signals", "expected an array of signal names");
       else
@@ -173,6 +143,7 @@ Case ParseCase(const Json& json, const std::string& path) {
       stage(*trim, top.At("trim"));
     }
   }
+  if (d.empty()) CheckRunOptionsTogether(c, {}, d);  // not after a refused value: its default would mislead
   d.ThrowIfAny();
   return c;
 }

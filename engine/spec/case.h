@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "engine/core/json_file.h"
+#include "engine/solvers/stepper.h"
 #include "engine/spec/metric_spec.h"
 
 namespace skidflow {
@@ -38,24 +39,18 @@ struct ModuleInstance {
   Location where;
 };
 
-struct RunSettings {
-  std::string solver = "dopri5";  // "rk4", "dopri5" or "cvode" (stiff: BDF)
+// The stepper's settings are a part of the run's (a base, so that the simulation hands them to
+// MakeStepper whole, never field by field). Each run option's name, check, default and help:
+// engine/spec/run_options.h; the defaults are written in the structs, once.
+struct RunSettings : StepperSettings {
   double t_start = 0.0;
   double t_end = 1.0;
-  double dt = 0.0;        // rk4: the step; dopri5, cvode: the first step (0: chosen automatically)
-  double rtol = 1e-6;
-  double atol = 1e-9;
-  double max_step = 0.0;  // dopri5, cvode: 0 means no limit
   std::string stop;       // expression over global signals, true to stop; "" for none
   Location stop_where;
   // "interpreted": block by block; "native": compiled to machine code first
   // (engine/run/native_evaluation.h), the same numbers faster.
   std::string evaluation = "interpreted";
   Location evaluation_where;
-  // cvode's Newton matrix: "auto", "small_lu" or "klu" (engine/solvers/stepper.h).
-  std::string linear_solver = "auto";
-  // cvode: rtol relative to each state's "largest" magnitude so far or its "current" one.
-  std::string rtol_relative_to = "largest";
   // Static equilibrium at the start, in stages solved one after the other: each varies the
   // initial values of its `vary` states until the derivatives of its `zero` states vanish
   // (engine/run/trim.h). Stages let a weakly coupled part (the wheel) be solved after the part

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "engine/spec/run_options.h"
 #include "tests/test_support.h"
 
 using namespace skidflow::test;
@@ -68,6 +69,50 @@ TEST_CASE("diagram_run fails cleanly and leaves no half-written output", "[cli][
   CHECK_THAT(bad_tolerance.err, Contains("--rtol"));
   CommandResult no_case = RunCommand(kRun);
   CHECK(no_case.status == 2);
+}
+
+TEST_CASE("diagram_run --help shows every run option of the table with its default", "[cli]") {
+  CommandResult r = RunCommand(kRun + " --help");
+  REQUIRE(r.status == 0);
+  for (const skidflow::RunOption& o : skidflow::RunOptions()) {
+    INFO(o.name);
+    CHECK_THAT(r.out, Contains(skidflow::FlagOf(o) + " ") && Contains("; default " + skidflow::DefaultText(o)));
+  }
+  // The solvers' names and what each is, from the registry's list.
+  CHECK_THAT(r.out, Contains("rk4 (classical Runge-Kutta, the fixed step dt)"));
+  CHECK_THAT(r.out, Contains("--rtol NUMBER") && Contains("read by dopri5 and cvode"));
+}
+
+TEST_CASE("diagram_run refuses a bad run option value, naming the option and the value", "[cli][bad-input]") {
+  // The issue's list (23): these ran before, silently ignoring the value, or were refused
+  // without naming the option.
+  auto [args, message] = GENERATE(table<std::string, std::string>({
+      {"--rtol 0", "diagram_run: --rtol 0: expected a positive number, got 0"},
+      {"--rtol -1", "diagram_run: --rtol -1: expected a positive number, got -1"},
+      {"--rtol nan", "diagram_run: --rtol nan: expected a positive number, got nan"},
+      {"--t-end 0", "diagram_run: --t-end 0: the end time must be after the start time"},
+      {"--t-end inf", "diagram_run: --t-end inf: expected a finite number, got inf"},
+      {"--dt 0", "diagram_run: --dt 0: expected a positive number, got 0"},
+      {"--interval -1", "diagram_run: --interval -1: expected a number >= 0, got -1"},
+      {"--max-step -1", "diagram_run: --max-step -1: expected a positive number, got -1"},
+      {"--atol abc", "diagram_run: --atol abc: expected a positive number, got abc"},
+      {"--solver rk4 --dt 1e-5 --rtol 1e-6", "diagram_run: --rtol 1e-6: the rk4 solver does not read rtol"},
+  }));
+  std::string folder = std::filesystem::path(WriteTemp("x", "")).parent_path().string();
+  std::string csv = folder + "/refused.csv";
+  CommandResult r = RunCommand(kRun + " " + kExample + " " + args + " --out " + csv);
+  INFO(args);
+  CHECK(r.status == 1);
+  CHECK_THAT(r.err, StartsWith(message));
+  CHECK_FALSE(std::filesystem::exists(csv));
+}
+
+TEST_CASE("diagram_run --solver dopri5 on an rk4 case does not take rk4's step for its first", "[cli]") {
+  // cases/examples/brake_line_c.json runs rk4 at dt 2e-6 s.
+  CommandResult r = RunCommand(kRun + " " + SourcePath("cases/examples/brake_line_c.json") + " --solver dopri5 --t-end 0.001");
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.out, Contains("note: the case's dt, 2e-06 s, is rk4's step, no value for dopri5; not used"));
+  CHECK_THAT(r.out, Contains("dopri5 reads dt (first step) automatic, rtol 1e-06"));
 }
 
 TEST_CASE("diagram_run's options override the case", "[cli]") {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <cstdlib>
+#include <string>
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sunlinsol/sunlinsol_dense.h>
@@ -33,9 +35,58 @@ struct CvodeStepper::Impl {
   // rtol relative to the largest magnitudes: |x_i| so far, over accepted steps (else empty).
   std::vector<double> largest;
   double rtol = 0.0, atol = 0.0;
+  // SUNDIALS' own words, from its error handler: the last error's, and the warnings' since
+  // the last step began (the first one kept, the others counted).
+  std::string error, first_warning;
+  int warnings = 0;
 };
 
 namespace {
+
+// Keeps SUNDIALS' message instead of printing it: a failure then reports it (Failure).
+void KeepMessage(int error_code, const char* /*module*/, const char* function, char* message, void* data) {
+  auto* s = static_cast<CvodeStepper::Impl*>(data);
+  std::string text = std::string(function) + ": " + message;
+  if (error_code == CV_WARNING) {
+    if (s->warnings++ == 0) s->first_warning = text;
+  } else {
+    s->error = text;
+  }
+}
+
+// A return flag's name; SUNDIALS allocates it with malloc.
+std::string FlagName(char* (*name_of)(long), int flag) {
+  char* name = name_of(flag);
+  std::string out = name ? name : "flag " + std::to_string(flag);
+  std::free(name);
+  return out;
+}
+
+// The message of a failed call: the function, its flag, the step and what SUNDIALS said.
+std::string Failure(const CvodeStepper::Impl& s, const std::string& function, const std::string& flag) {
+  std::string out = "cvode: " + function + " returned " + flag;
+  double h = 0.0;
+  if (s.initialized && CVodeGetCurrentStep(s.memory, &h) == CV_SUCCESS) out += " at step h = " + FormatNumber(h) + " s";
+  if (!s.error.empty()) out += "; SUNDIALS: " + s.error;
+  if (s.warnings > 0)
+    out += "; SUNDIALS warned " + std::to_string(s.warnings) + " time" + (s.warnings > 1 ? "s" : "") + ", first: " + s.first_warning;
+  return out;
+}
+
+// SUNDIALS' examples' check_retval: every call's flag is checked, and a failure thrown with
+// SUNDIALS' message, at time t. CheckLinear for the linear solver interface's calls.
+void Check(const CvodeStepper::Impl& s, int flag, const char* function, double t) {
+  if (flag < 0) throw SimulationError(t, Failure(s, function, FlagName(CVodeGetReturnFlagName, flag)));
+}
+void CheckLinear(const CvodeStepper::Impl& s, int flag, const char* function, double t) {
+  if (flag < 0) throw SimulationError(t, Failure(s, function, FlagName(CVodeGetLinReturnFlagName, flag)));
+}
+// And a constructor's result, nullptr where SUNDIALS could not make it.
+template <class T>
+T* Made(const CvodeStepper::Impl& s, T* made, const char* function, double t) {
+  if (made == nullptr) throw SimulationError(t, Failure(s, function, "no object (out of memory?)"));
+  return made;
+}
 
 // Runs a callback's work. An exception from the model is kept and CVODE told the failure is
 // unrecoverable: CVode returns, and Step rethrows the model's own message.
@@ -72,10 +123,10 @@ void FillJacobian(CvodeStepper::Impl* s, sunrealtype t, N_Vector y, N_Vector fy,
   const int n = p.size;
   const double* yv = N_VGetArrayPointer(y);
   const double* fv = N_VGetArrayPointer(fy);
-  CVodeGetErrWeights(s->memory, weights);
+  Check(*s, CVodeGetErrWeights(s->memory, weights), "CVodeGetErrWeights", t);
   const double* w = N_VGetArrayPointer(weights);
   double h = 0.0;
-  CVodeGetCurrentStep(s->memory, &h);
+  Check(*s, CVodeGetCurrentStep(s->memory, &h), "CVodeGetCurrentStep", t);
   const double fnorm = N_VWrmsNorm(fy, weights);
   const double min_increment =
       fnorm != 0.0 ? 1000.0 * std::abs(h) * DBL_EPSILON * n * fnorm : 1.0;
@@ -125,9 +176,9 @@ int LargestMagnitudeWeights(N_Vector y, N_Vector weights, void* user_data) {
   return 0;
 }
 
-long Counter(void* memory, int (*get)(void*, long*)) {
+long Counter(const CvodeStepper::Impl& s, int (*get)(void*, long*), const char* function) {
   long value = 0;
-  get(memory, &value);
+  Check(s, get(s.memory, &value), function, 0.0);
   return value;
 }
 
@@ -135,12 +186,13 @@ long Counter(void* memory, int (*get)(void*, long*)) {
 
 CvodeStepper::CvodeStepper(const StepperSettings& settings, int size)
     : impl_(std::make_unique<Impl>()), settings_(settings) {
-  impl_->size = size;
-  if (SUNContext_Create(nullptr, &impl_->context) != 0) throw std::runtime_error("cvode: cannot create a SUNDIALS context");
-  impl_->y = N_VNew_Serial(size > 0 ? size : 1, impl_->context);
-  if (impl_->y) UseCompiledVectorKernels(impl_->y);
-  impl_->memory = CVodeCreate(CV_BDF, impl_->context);
-  if (!impl_->y || !impl_->memory) throw std::runtime_error("cvode: cannot allocate the solver");
+  Impl& s = *impl_;
+  s.size = size;
+  if (SUNContext_Create(nullptr, &s.context) != 0) throw std::runtime_error("cvode: SUNContext_Create failed");
+  s.y = Made(s, N_VNew_Serial(size > 0 ? size : 1, s.context), "N_VNew_Serial", 0.0);
+  UseCompiledVectorKernels(s.y);
+  s.memory = Made(s, CVodeCreate(CV_BDF, s.context), "CVodeCreate", 0.0);
+  Check(s, CVodeSetErrHandlerFn(s.memory, KeepMessage, &s), "CVodeSetErrHandlerFn", 0.0);
 }
 
 CvodeStepper::~CvodeStepper() {
@@ -153,54 +205,54 @@ CvodeStepper::~CvodeStepper() {
 
 void CvodeStepper::Initialize(OdeSystem& system, double t) {
   Impl& s = *impl_;
-  if (CVodeInit(s.memory, Rhs, t, s.y) != CV_SUCCESS) throw SimulationError(t, "cvode: cannot initialize the solver");
-  CVodeSetUserData(s.memory, &s);
+  Check(s, CVodeInit(s.memory, Rhs, t, s.y), "CVodeInit", t);
+  Check(s, CVodeSetUserData(s.memory, &s), "CVodeSetUserData", t);
   s.rtol = settings_.rtol;
   s.atol = settings_.atol;
   if (settings_.rtol_relative_to == "largest") {
     const double* y = N_VGetArrayPointer(s.y);
     s.largest.resize(static_cast<std::size_t>(s.size));
     for (std::size_t i = 0; i < s.largest.size(); ++i) s.largest[i] = std::abs(y[i]);
-    CVodeWFtolerances(s.memory, LargestMagnitudeWeights);
+    Check(s, CVodeWFtolerances(s.memory, LargestMagnitudeWeights), "CVodeWFtolerances", t);
   } else {
-    CVodeSStolerances(s.memory, settings_.rtol, settings_.atol);
+    Check(s, CVodeSStolerances(s.memory, settings_.rtol, settings_.atol), "CVodeSStolerances", t);
   }
   const JacobianPattern* pattern = system.pattern();
   const sunindextype n = s.size > 0 ? s.size : 1;
   if (pattern && pattern->size == s.size && s.size > 0) {
     s.pattern = pattern;
     s.increments.assign(static_cast<std::size_t>(s.size), 0.0);
-    s.matrix = SUNSparseMatrix(n, n, pattern->nonzeros(), CSC_MAT, s.context);
-    if (s.matrix) UseCompiledSparseMatrixKernels(s.matrix);
+    s.matrix = Made(s, SUNSparseMatrix(n, n, pattern->nonzeros(), CSC_MAT, s.context), "SUNSparseMatrix", t);
+    UseCompiledSparseMatrixKernels(s.matrix);
     const bool small = settings_.linear_solver == "small_lu" ||
                        (settings_.linear_solver == "auto" && s.size <= kSmallLuLimit);
-    if (s.matrix) s.solver = small ? NewSmallLuSolver(s.context, s.size) : SUNLinSol_KLU(s.y, s.matrix, s.context);
+    s.solver = small ? Made(s, NewSmallLuSolver(s.context, s.size), "NewSmallLuSolver", t)
+                     : Made(s, SUNLinSol_KLU(s.y, s.matrix, s.context), "SUNLinSol_KLU", t);
   } else {
-    s.matrix = SUNDenseMatrix(n, n, s.context);
-    s.solver = s.matrix ? SUNLinSol_Dense(s.y, s.matrix, s.context) : nullptr;
+    s.matrix = Made(s, SUNDenseMatrix(n, n, s.context), "SUNDenseMatrix", t);
+    s.solver = Made(s, SUNLinSol_Dense(s.y, s.matrix, s.context), "SUNLinSol_Dense", t);
   }
-  if (!s.matrix || !s.solver) throw std::runtime_error("cvode: cannot allocate the linear solver");
-  CVodeSetLinearSolver(s.memory, s.solver, s.matrix);
-  if (s.pattern) CVodeSetJacFn(s.memory, SparseJacobian);
-  if (system.num_roots() > 0 && CVodeRootInit(s.memory, system.num_roots(), RootFunctions) != CV_SUCCESS)
-    throw std::runtime_error("cvode: cannot set up the switching functions");
-  CVodeSetMaxNumSteps(s.memory, 1000000);
-  if (settings_.max_step > 0.0) CVodeSetMaxStep(s.memory, settings_.max_step);
-  if (settings_.dt > 0.0) CVodeSetInitStep(s.memory, settings_.dt);
-  CVodeSetErrHandlerFn(s.memory, [](int, const char*, const char*, char*, void*) {}, nullptr);
+  CheckLinear(s, CVodeSetLinearSolver(s.memory, s.solver, s.matrix), "CVodeSetLinearSolver", t);
+  if (s.pattern) CheckLinear(s, CVodeSetJacFn(s.memory, SparseJacobian), "CVodeSetJacFn", t);
+  if (system.num_roots() > 0) Check(s, CVodeRootInit(s.memory, system.num_roots(), RootFunctions), "CVodeRootInit", t);
+  Check(s, CVodeSetMaxNumSteps(s.memory, 1000000), "CVodeSetMaxNumSteps", t);
+  if (settings_.max_step > 0.0) Check(s, CVodeSetMaxStep(s.memory, settings_.max_step), "CVodeSetMaxStep", t);
+  if (settings_.dt > 0.0) Check(s, CVodeSetInitStep(s.memory, settings_.dt), "CVodeSetInitStep", t);
   s.initialized = true;
 }
 
 // CVODE's counters as of now, since its last (re)initialization.
 StepperStats CvodeStepper::SegmentCounters() const {
-  void* m = impl_->memory;
+  const Impl& s = *impl_;
   StepperStats c;
-  c.steps = Counter(m, CVodeGetNumSteps);
-  c.rejected = Counter(m, CVodeGetNumErrTestFails) + Counter(m, CVodeGetNumNonlinSolvConvFails);
-  c.evaluations = Counter(m, CVodeGetNumRhsEvals) + Counter(m, CVodeGetNumLinRhsEvals);
-  c.jacobians = Counter(m, CVodeGetNumJacEvals);
-  c.factorizations = Counter(m, CVodeGetNumLinSolvSetups);
-  c.newton_iterations = Counter(m, CVodeGetNumNonlinSolvIters);
+  c.steps = Counter(s, CVodeGetNumSteps, "CVodeGetNumSteps");
+  c.rejected = Counter(s, CVodeGetNumErrTestFails, "CVodeGetNumErrTestFails") +
+               Counter(s, CVodeGetNumNonlinSolvConvFails, "CVodeGetNumNonlinSolvConvFails");
+  c.evaluations = Counter(s, CVodeGetNumRhsEvals, "CVodeGetNumRhsEvals") +
+                  Counter(s, CVodeGetNumLinRhsEvals, "CVodeGetNumLinRhsEvals");
+  c.jacobians = Counter(s, CVodeGetNumJacEvals, "CVodeGetNumJacEvals");
+  c.factorizations = Counter(s, CVodeGetNumLinSolvSetups, "CVodeGetNumLinSolvSetups");
+  c.newton_iterations = Counter(s, CVodeGetNumNonlinSolvIters, "CVodeGetNumNonlinSolvIters");
   return c;
 }
 
@@ -226,11 +278,13 @@ void CvodeStepper::Step(OdeSystem& system, double& t, std::vector<double>& x, st
       Initialize(system, t);
     } else {
       AddCounters(SegmentCounters(), base_);
-      if (CVodeReInit(s.memory, t, s.y) != CV_SUCCESS) throw SimulationError(t, "cvode: cannot reinitialize the solver");
+      Check(s, CVodeReInit(s.memory, t, s.y), "CVodeReInit", t);
     }
     restart_ = false;
   }
-  CVodeSetStopTime(s.memory, t_limit);
+  s.error.clear();
+  s.warnings = 0;
+  Check(s, CVodeSetStopTime(s.memory, t_limit), "CVodeSetStopTime", t);
   double t_reached = t;
   int status = CVode(s.memory, t_limit, s.y, &t_reached, CV_ONE_STEP);
   if (s.failure) {
@@ -238,10 +292,13 @@ void CvodeStepper::Step(OdeSystem& system, double& t, std::vector<double>& x, st
     s.failure = nullptr;
     std::rethrow_exception(e);
   }
-  if (status < 0)
-    throw SimulationError(t, std::string("cvode: ") + CVodeGetReturnFlagName(status) +
-                                 " (rtol " + FormatNumber(settings_.rtol) + ", atol " + FormatNumber(settings_.atol) +
-                                 "); the model may be discontinuous or ill-conditioned here");
+  if (status < 0) {
+    double t_failed = t;
+    Check(s, CVodeGetCurrentTime(s.memory, &t_failed), "CVodeGetCurrentTime", t);
+    throw SimulationError(t_failed, Failure(s, "CVode", FlagName(CVodeGetReturnFlagName, status)) + " (rtol " +
+                                        FormatNumber(settings_.rtol) + ", atol " + FormatNumber(settings_.atol) +
+                                        "); the model may be discontinuous or ill-conditioned here");
+  }
   // Landing on the limit: CVODE may stop a rounding short of it.
   t = std::abs(t_limit - t_reached) <= 1e-12 * std::max(1.0, std::abs(t_limit)) ? t_limit : t_reached;
   for (std::size_t i = 0; i < n; ++i) x[i] = y[i];
