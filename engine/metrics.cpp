@@ -5,6 +5,7 @@
 #include <limits>
 #include <numbers>
 
+#include <Eigen/Dense>
 #include <unsupported/Eigen/FFT>
 
 #include "engine/error.h"
@@ -13,7 +14,7 @@ namespace skidflow {
 
 namespace {
 const char* const kTakes[] = {"initial", "final", "max", "min", "mean", "integral",
-                              "rising_count", "rising_rate", "dominant_frequency", "expr"};
+                              "rising_count", "rising_rate", "dominant_frequency", "expr", "equivalent_fraction"};
 
 }  // namespace
 
@@ -40,7 +41,8 @@ std::vector<MetricSpec> ParseMetrics(const Json& value, const Location& where, c
     Location item = at;
     item.pointer = PointerTo(at.pointer, i);
     ObjectReader r(list[i], item, d);
-    r.AllowOnly({"id", "name", "signal", "take", "expr", "while", "unit", "level", "description"});
+    r.AllowOnly({"id", "name", "signal", "take", "expr", "while", "unit", "level", "description", "other", "speed",
+                 "target", "report_if", "report", "stop_only", "not_stopped_say", "bands"});
     MetricSpec s;
     s.where = item;
     s.id = r.RequireString("id");
@@ -52,6 +54,35 @@ std::vector<MetricSpec> ParseMetrics(const Json& value, const Location& where, c
     s.unit_text = r.OptionalString("unit", "1");
     s.level = r.OptionalNumber("level", 0.0);
     r.OptionalString("description");
+    s.other = r.OptionalString("other");
+    s.speed = r.OptionalString("speed");
+    s.target = r.OptionalString("target");
+    s.report_if = r.OptionalString("report_if");
+    s.report = r.OptionalString("report");
+    if (const Json* v = r.Get("stop_only")) {
+      if (v->is_boolean()) s.stop_only = v->get<bool>();
+      else r.Problem("stop_only", "expected true or false, got " + std::string(v->type_name()));
+    }
+    s.not_stopped_say = r.OptionalString("not_stopped_say");
+    if (list[i].contains("bands")) {
+      const Json& bands = list[i].at("bands");
+      Location at_bands = item;
+      at_bands.pointer = item.pointer + "/bands";
+      if (!bands.is_array()) d.Add(at_bands, "expected an array of {\"name\", \"from\", \"to\"} (Hz)");
+      else
+        for (std::size_t k = 0; k < bands.size(); ++k) {
+          Location at_band = at_bands;
+          at_band.pointer = PointerTo(at_bands.pointer, k);
+          ObjectReader b(bands[k], at_band, d);
+          b.AllowOnly({"name", "from", "to"});
+          FrequencyBand band{b.RequireString("name"), b.OptionalNumber("from", 0.0), b.OptionalNumber("to", 0.0)};
+          if (b.ok() && !(band.from < band.to)) b.Problem("to", "a band needs from < to");
+          if (b.ok()) s.bands.push_back(band);
+        }
+    }
+    if (s.report_if.empty() != s.report.empty()) r.Problem("", "\"report_if\" and \"report\" go together");
+    if (s.take == "equivalent_fraction" && (s.other.empty() || s.speed.empty() || s.target.empty()))
+      r.Problem("", "a metric taken as equivalent_fraction needs \"other\", \"speed\" and \"target\"");
     bool known = false;
     for (const char* t : kTakes) known = known || s.take == t;
     if (!s.take.empty() && !known) {
@@ -80,6 +111,15 @@ struct Metrics::Item {
   ExpressionProgram when;
   std::unique_ptr<Expression> expr;  // for take == expr, over earlier metrics
   ExpressionProgram expr_program;
+  // equivalent_fraction: the other deceleration and the speed, the target metric's index, and
+  // the samples of speed, deceleration available ("signal") and other deceleration
+  ExpressionProgram other, speed;
+  std::size_t target = 0;
+  std::vector<double> speeds, available, others;
+  // report_if, over earlier metrics and this one
+  bool has_report = false;
+  std::unique_ptr<Expression> report_if;
+  ExpressionProgram report_program;
   // accumulators
   bool started = false, active_before = false, below = true;
   double initial = 0, last = 0, max = -std::numeric_limits<double>::infinity();
@@ -89,6 +129,68 @@ struct Metrics::Item {
 };
 
 Metrics::~Metrics() = default;
+
+namespace {
+// Which named band a dominant frequency lies in, or that it lies on its search's floor.
+std::string FrequencyNote(const MetricSpec& spec, double f, double floor) {
+  if (f <= floor * (1 + 1e-6))
+    return "at the search's lower limit, " + FormatNumber(floor, 4) + " Hz: the strongest content may lie below it";
+  for (const FrequencyBand& b : spec.bands)
+    if (f >= b.from && f <= b.to) return "the " + b.name + " (" + FormatNumber(b.from, 4) + "-" + FormatNumber(b.to, 4) + " Hz)";
+  return spec.bands.empty() ? "" : "in none of the named bands";
+}
+}  // namespace
+
+// Equivalent fraction (see metrics.h): `other` and `speed` as signals, `other` of the
+// signal's dimension, and `target` an earlier metric whose dimension is speed^2/deceleration.
+void Metrics::CompileFraction(Item& item, const Dimension& signal_dimension, const Model& model, Diagnostics& d) const {
+  const MetricSpec& s = item.spec;
+  auto resolver = [&](const std::string& name) { return model.BindSignal(name); };
+  auto compile = [&](const std::string& text, const std::string& role, Dimension& dimension) -> std::optional<ExpressionProgram> {
+    Expression e(text);
+    std::vector<std::string> unknown = e.Resolve(resolver);
+    for (const std::string& n : unknown) d.Add(s.where, "metric " + s.id + ": its " + role + " names '" + n + "', no signal");
+    if (!unknown.empty()) return std::nullopt;
+    dimension = e.InferDimension().dimension;
+    e.FoldConstants();
+    return ExpressionProgram(e);
+  };
+  Dimension other_dimension, speed_dimension;
+  if (auto p = compile(s.other, "\"other\"", other_dimension)) item.other = std::move(*p);
+  if (auto p = compile(s.speed, "\"speed\"", speed_dimension)) item.speed = std::move(*p);
+  if (other_dimension != signal_dimension)
+    d.Add(s.where, "metric " + s.id + ": \"other\" is " + other_dimension.ToString() + " but the signal is " +
+                       signal_dimension.ToString() + " (both decelerations)");
+  bool found = false;
+  for (std::size_t k = 0; k < items_.size(); ++k)
+    if (items_[k]->spec.id == s.target) {
+      found = true;
+      item.target = k;
+      const Dimension expected = speed_dimension * speed_dimension / signal_dimension;
+      if (items_[k]->dimension != expected)
+        d.Add(s.where, "metric " + s.id + ": its target " + s.target + " is " + items_[k]->dimension.ToString() +
+                           ", not speed^2/deceleration " + expected.ToString());
+    }
+  if (!found) d.Add(s.where, "metric " + s.id + ": its target '" + s.target + "' is no metric defined before it");
+}
+
+// report_if: an expression of the metrics before this one and of this one.
+void Metrics::CompileReport(Item& item, Diagnostics& d) const {
+  item.report_if = std::make_unique<Expression>(item.spec.report_if);
+  std::vector<std::string> unknown = item.report_if->Resolve([&](const std::string& name) -> std::optional<Expression::Binding> {
+    for (std::size_t k = 0; k < items_.size(); ++k)
+      if (items_[k]->spec.id == name) return Expression::Binding{true, 0.0, static_cast<int>(k), items_[k]->dimension};
+    if (name == item.spec.id) return Expression::Binding{true, 0.0, static_cast<int>(items_.size()), item.dimension};
+    return std::nullopt;
+  });
+  for (const std::string& n : unknown)
+    d.Add(item.spec.where, "metric " + item.spec.id + ": report_if names '" + n + "', no metric defined before it or itself");
+  if (!unknown.empty()) return;
+  item.report_if->InferDimension();
+  item.report_if->FoldConstants();
+  item.report_program = ExpressionProgram(*item.report_if);
+  item.has_report = true;
+}
 
 Metrics::Metrics(const Model& model, const std::vector<MetricSpec>& specs, const std::vector<std::string>& recorded) {
   Diagnostics d;
@@ -147,9 +249,13 @@ Metrics::Metrics(const Model& model, const std::vector<MetricSpec>& specs, const
         item->dimension = dim.any ? item->unit.dimension : dim.dimension;
         item->expr->FoldConstants();
         item->expr_program = ExpressionProgram(*item->expr);
+      } else if (s.take == "equivalent_fraction") {
+        item->dimension = Dimension();
+        CompileFraction(*item, signal_dimension, model, d);
       } else {
         item->dimension = signal_dimension;
       }
+      if (!s.report_if.empty()) CompileReport(*item, d);
     } catch (const std::invalid_argument& e) {
       d.Add(s.where, "metric " + s.id + ": " + e.what());
       continue;
@@ -174,6 +280,11 @@ void Metrics::Update(double t, const double* y) {
     if (!m.accumulates || m.final_only) continue;
     double v = m.is_time ? t : m.value.Evaluate(y);
     bool active = !m.has_when || m.when.Evaluate(y) != 0.0;
+    if (active && m.spec.take == "equivalent_fraction") {
+      m.speeds.push_back(m.speed.Evaluate(y));
+      m.available.push_back(v);
+      m.others.push_back(m.other.Evaluate(y));
+    }
     if (!m.started) {
       m.started = true;
       m.initial = v;
@@ -222,23 +333,32 @@ double Periodogram(const std::vector<double>& t, const std::vector<double>& r, d
 }
 
 // The frequency of the largest spectral peak of a uniformly sampled series, its mean and
-// linear trend removed, between f_min (or two cycles over the record) and the Nyquist
+// trend (a least-squares cubic in time: a stop's loads drift with speed as lift and drag
+// fall, and a straight line leaves that drift to dominate the low end) removed, between f_min (or two cycles over the record) and the Nyquist
 // frequency: the largest bin of an FFT zero-padded to at least twice the record (so bins are
 // at most half the resolution 1/span apart), then a golden-section search of the exact
 // periodogram within a bin either side.
-double DominantFrequency(const std::vector<double>& t, const std::vector<double>& y, double f_min) {
+double DominantFrequency(const std::vector<double>& t, const std::vector<double>& y, double f_min, double* f_floor) {
   const std::size_t n = t.size();
   if (n < 8) return 0.0;
-  double st = 0, sy = 0, stt = 0, sty = 0;
+  const double nn = static_cast<double>(n);
+  const double span = t.back() - t.front(), dt = span / (nn - 1), mid = 0.5 * (t.front() + t.back());
+  // Cubic in s = (t - mid)/(span/2), in [-1, 1], fitted by QR for conditioning.
+  Eigen::MatrixXd basis(n, 4);
+  Eigen::VectorXd values(n);
   for (std::size_t i = 0; i < n; ++i) {
-    st += t[i]; sy += y[i]; stt += t[i] * t[i]; sty += t[i] * y[i];
+    const double x = (t[i] - mid) / (0.5 * span);
+    basis(static_cast<Eigen::Index>(i), 0) = 1.0;
+    basis(static_cast<Eigen::Index>(i), 1) = x;
+    basis(static_cast<Eigen::Index>(i), 2) = x * x;
+    basis(static_cast<Eigen::Index>(i), 3) = x * x * x;
+    values(static_cast<Eigen::Index>(i)) = y[i];
   }
-  double nn = static_cast<double>(n);
-  double slope = (nn * sty - st * sy) / (nn * stt - st * st), offset = (sy - slope * st) / nn;
+  const Eigen::VectorXd trend = basis * basis.colPivHouseholderQr().solve(values);
   std::vector<double> r(n);
-  for (std::size_t i = 0; i < n; ++i) r[i] = y[i] - offset - slope * t[i];
-  const double span = t.back() - t.front(), dt = span / (nn - 1);
+  for (std::size_t i = 0; i < n; ++i) r[i] = y[i] - trend(static_cast<Eigen::Index>(i));
   const double f_lo = std::max(2.0 / span, f_min), f_hi = 0.5 / dt;
+  *f_floor = f_lo;
   if (!(f_lo < f_hi)) return 0.0;
   std::size_t padded = 1;
   while (padded < 2 * n) padded *= 2;
@@ -275,6 +395,33 @@ double DominantFrequency(const std::vector<double>& t, const std::vector<double>
   }
   return 0.5 * (a + b);
 }
+
+// The fraction eta for which the integral of v dv/(other + eta*available) along the sampled
+// path (trapezoids; a speed gained counts against) equals `target`. The distance falls as eta
+// grows: bracketed by doubling, then bisected to 1e-12. NaN if no eta gives it; a path where
+// the deceleration is not positive for some eta is infinitely long for it.
+double EquivalentFraction(const std::vector<double>& v, const std::vector<double>& available,
+                          const std::vector<double>& other, double target) {
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  if (v.size() < 2 || !(target > 0.0)) return nan;
+  auto distance = [&](double eta) {
+    double x = 0.0;
+    for (std::size_t i = 1; i < v.size(); ++i) {
+      const double d0 = other[i - 1] + eta * available[i - 1], d1 = other[i] + eta * available[i];
+      if (!(d0 > 0.0 && d1 > 0.0)) return inf;
+      x += 0.5 * (v[i - 1] / d0 + v[i] / d1) * (v[i - 1] - v[i]);
+    }
+    return x;
+  };
+  double lo = 0.0, hi = 1.0;
+  while (distance(hi) > target && hi < 1e6) lo = hi, hi *= 2;
+  if (distance(hi) > target) return nan;
+  for (int k = 0; k < 200 && hi - lo > 1e-12 * hi; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (distance(mid) > target ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
 }  // namespace
 
 std::vector<MetricValue> Metrics::Finish(double t_end, const double* y_end, const std::vector<std::vector<double>>& rows) {
@@ -286,6 +433,7 @@ std::vector<MetricValue> Metrics::Finish(double t_end, const double* y_end, cons
     const Item& m = *items_[k];
     const std::string& take = m.spec.take;
     double v = 0.0;
+    std::string note;
     if (take == "initial") v = m.initial;
     else if (take == "final") v = m.last;
     else if (take == "max") v = m.max;
@@ -300,12 +448,18 @@ std::vector<MetricValue> Metrics::Finish(double t_end, const double* y_end, cons
         t.push_back(row[0]);
         y.push_back(row[static_cast<std::size_t>(m.column)]);
       }
-      v = DominantFrequency(t, y, m.spec.level);
+      double floor = 0.0;
+      v = DominantFrequency(t, y, m.spec.level, &floor);
+      note = FrequencyNote(m.spec, v, floor);
     } else if (take == "expr") {
       v = m.expr_program.Evaluate(values.data());
+    } else if (take == "equivalent_fraction") {
+      v = EquivalentFraction(m.speeds, m.available, m.others, values[m.target]);
     }
     values[k] = v;
-    out.push_back(MetricValue{m.spec.id, m.spec.name, m.unit.FromInternal(values[k]), m.unit});
+    if (m.has_report && m.report_program.Evaluate(values.data()) != 0.0) note = m.spec.report;
+    out.push_back(MetricValue{m.spec.id, m.spec.name, m.unit.FromInternal(values[k]), m.unit, note, m.spec.stop_only,
+                              m.spec.not_stopped_say});
   }
   return out;
 }

@@ -6,8 +6,16 @@
 //   "signal" is a signal's name, "t", or an expression of signals ("FF*VF").
 //   takes: initial, final, max, min, mean (time average), integral, rising_count (crossings of
 //   "level" upward), rising_rate (their mean frequency), dominant_frequency (of the recorded
-//   signal, its mean and trend removed, at or above "level" Hz), expr (an expression of earlier metrics' ids).
+//   signal, its mean and cubic trend removed, at or above "level" Hz; "bands" name the modes it may
+//   find), expr (an expression of earlier metrics' ids), equivalent_fraction (the constant
+//   fraction eta of the deceleration "signal" that, added to the deceleration "other", stops
+//   from the run's first to its last "speed" in the distance of the earlier metric "target":
+//   the integral of v dv/(other + eta*signal) over the run's speeds, solved for eta).
 //   "while": an expression of signals; the metric accumulates only while it holds.
+//   "report_if" (an expression of this and earlier metrics) and "report": a line the summary
+//   says when it holds. "stop_only": a metric of a stop, withheld when the run ends without
+//   meeting its stop condition; "not_stopped_say": said after its value in the summary's
+//   "did not stop" line.
 #pragma once
 
 #include <memory>
@@ -20,8 +28,18 @@
 
 namespace skidflow {
 
+struct FrequencyBand {
+  std::string name;
+  double from = 0.0, to = 0.0;  // Hz
+};
+
 struct MetricSpec {
   std::string id, name, signal, take, expr, when, unit_text;
+  std::string other, speed, target;  // equivalent_fraction
+  std::string report_if, report;
+  bool stop_only = false;
+  std::string not_stopped_say;
+  std::vector<FrequencyBand> bands;  // dominant_frequency
   double level = 0.0;
   Location where;
 };
@@ -35,6 +53,9 @@ struct MetricValue {
   std::string id, name;
   double value;  // in `unit`
   Unit unit;
+  std::string note;  // the spec's report when its report_if holds; the band a frequency lies in
+  bool stop_only = false;
+  std::string not_stopped_say;
 };
 
 class Metrics {
@@ -52,6 +73,8 @@ class Metrics {
 
  private:
   struct Item;
+  void CompileFraction(Item& item, const Dimension& signal_dimension, const Model& model, Diagnostics& d) const;
+  void CompileReport(Item& item, Diagnostics& d) const;
   std::vector<std::unique_ptr<Item>> items_;
 };
 

@@ -8,6 +8,11 @@ Json RunSummaryJson(const Model& model, const Case& the_case, const RunResult& r
   s["solver"] = the_case.run.solver;
   s["t_final_s"] = result.t_final;
   s["stop_reason"] = result.stop_reason;
+  // A case with a stop condition that ended at t_end did not stop: its stop's metrics
+  // (stop_only) are withheld, so that no distance run is read as a stopping distance.
+  const bool has_stop = !the_case.run.stop.empty();
+  const bool stopped = has_stop && result.stop_reason.rfind("stop condition", 0) == 0;
+  if (has_stop) s["stopped"] = stopped;
   s["steps"] = result.stats.steps;
   s["rejected_steps"] = result.stats.rejected;
   s["derivative_evaluations"] = result.stats.evaluations;
@@ -29,10 +34,26 @@ Json RunSummaryJson(const Model& model, const Case& the_case, const RunResult& r
     finals[r.names[i]] = {{"value", u.FromInternal(result.final_signals[slot])}, {"unit", u.text}};
   }
   s["final_values"] = finals;
-  Json metrics = Json::object();
-  for (const MetricValue& m : result.metrics)
+  Json metrics = Json::object(), notes = Json::array();
+  std::string not_stopped;
+  for (const MetricValue& m : result.metrics) {
+    if (has_stop && !stopped && !m.not_stopped_say.empty())
+      not_stopped += (not_stopped.empty() ? "" : ", ") + FormatNumber(m.value, 6) + " " + m.unit.text + " " + m.not_stopped_say;
+    if (has_stop && !stopped && m.stop_only) {
+      metrics[m.id] = {{"name", m.name}, {"value", nullptr}, {"unit", m.unit.text}, {"withheld", "did not stop"}};
+      continue;
+    }
     metrics[m.id] = {{"name", m.name}, {"value", m.value}, {"unit", m.unit.text}};
+    if (!m.note.empty()) {
+      metrics[m.id]["note"] = m.note;
+      notes.push_back(m.name + ": " + m.note);
+    }
+  }
   s["metrics"] = metrics;
+  if (has_stop && !stopped)
+    s["did_not_stop"] = "did not stop: " + (not_stopped.empty() ? "" : not_stopped + " ") + "at t_end = " +
+                        FormatNumber(result.t_final, 6) + " s";
+  if (!notes.empty()) s["notes"] = notes;
   return s;
 }
 
@@ -58,11 +79,16 @@ std::string RunSummaryText(const Json& s) {
   if (s["native_build_s"].get<double>() > 0.0)
     out += " in " + FormatNumber(s["native_build_s"].get<double>(), 3) + " s before the run";
   out += "\n";
+  if (s.contains("did_not_stop")) out += "  " + s["did_not_stop"].get<std::string>() + "\n";
   if (!s["metrics"].empty()) {
     out += "  results:\n";
-    for (auto it = s["metrics"].begin(); it != s["metrics"].end(); ++it)
+    for (auto it = s["metrics"].begin(); it != s["metrics"].end(); ++it) {
+      if (it.value()["value"].is_null()) continue;
       out += "    " + it.value()["name"].get<std::string>() + " = " + FormatNumber(it.value()["value"].get<double>(), 6) +
-             " " + it.value()["unit"].get<std::string>() + "\n";
+             " " + it.value()["unit"].get<std::string>();
+      if (it.value().contains("note")) out += " (" + it.value()["note"].get<std::string>() + ")";
+      out += "\n";
+    }
   }
   out += "  final values:\n";
   for (auto it = s["final_values"].begin(); it != s["final_values"].end(); ++it)

@@ -17,10 +17,13 @@ int main(int argc, char** argv) {
       "Runs a skidflow case (cases/*.json): links its module diagrams, integrates to the end "
       "time or the stop condition, writes the recorded signals as CSV and prints a summary.\n"
       "Exit status 0 on success; on any error, a message on stderr, exit status 1 (2 for bad "
-      "command-line use), and no output file is left half-written."};
+      "command-line use), and no output file is left half-written; 3 when the case has a stop "
+      "condition and the run reached its end time without meeting it (unless --allow-no-stop), "
+      "its outputs written and its stop's metrics withheld."};
   std::string case_path, out_path, summary_path, solver, evaluation, linear_solver, rtol_relative_to;
   std::vector<std::string> sets;
   double dt = 0.0, t_end = 0.0, interval = -1.0, rtol = 0.0, atol = 0.0, max_step = -1.0;
+  bool allow_no_stop = false;
   app.add_option("case", case_path, "the case JSON file")->required();
   app.add_option("--set", sets,
                  "override a parameter: NAME=VALUE in its declared unit, or NAME=VALUE UNIT; NAME "
@@ -43,6 +46,8 @@ int main(int argc, char** argv) {
                  "so far) or current (its magnitude now)");
   app.add_option("--max-step", max_step, "override the largest step, s (0: unlimited)");
   app.add_option("--interval", interval, "override the recording interval, s (0: every step)");
+  app.add_flag("--allow-no-stop", allow_no_stop,
+               "exit 0 when the run reaches its end time without meeting the case's stop condition");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -96,6 +101,7 @@ int main(int argc, char** argv) {
     if (!summary_path.empty()) WriteFileAtomically(summary_path, summary.dump(2) + "\n");
     std::cout << RunSummaryText(summary);
     if (!out_path.empty()) std::cout << "  recorded " << result.recording.rows.size() << " rows to " << out_path << "\n";
+    if (summary.contains("stopped") && !summary["stopped"].get<bool>() && !allow_no_stop) return 3;
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "diagram_run: " << e.what() << "\n";

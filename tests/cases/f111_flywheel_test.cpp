@@ -52,6 +52,8 @@ void CheckPhysics(const Stop& s, double mu0, bool antiskid) {
   CHECK(s.m.at("DIST") > DistanceBound(mu0));
   CHECK(s.m.at("EFF") > 0.0);
   CHECK(s.m.at("EFF") < 1.0);
+  CHECK(s.m.at("EFFD") > 0.0);  // the distance-equivalent fraction of the peak friction
+  CHECK(s.m.at("EFFD") < 1.0);
   CHECK(std::abs(s.m.at("CLOSE")) < 1.0);  // percent
   if (!antiskid) CHECK(s.m.at("CYCLES") == 0.0);
 }
@@ -73,6 +75,11 @@ TEST_CASE("F-111 flywheel, modulated, dry and wet", "[f111]") {
   CheckPhysics(wet, 0.75, true);
   CHECK(wet.m.at("DIST") > dry.m.at("DIST"));  // less friction, a longer stop
   CHECK(wet.m.at("CYCLES") > 0.0);             // the brake can skid the wet tire: antiskid acts
+  // Dry, the brake's peak torque is short of the tire's peak ground torque at the static load
+  // (brake capacity below 1: eq 1.9 at 2800 psi against 0.78*27,144 lbf*22.3 in), so the
+  // tire never passes its friction peak and the controller commands no release.
+  CHECK(dry.m.at("BCAP") < 1.0);
+  CHECK(dry.m.at("CYCLES") == 0.0);
 }
 
 TEST_CASE("F-111 flywheel, on-off electrical, dry", "[f111]") {

@@ -85,3 +85,33 @@ TEST_CASE("bad metrics are reported", "[metrics][bad-input]") {
   CHECK_THROWS_WITH(RunSpring(with(R"({"id": "A", "signal": "m.T", "take": "dominant_frequency", "unit": "Hz"})")),
                     Contains("a dominant frequency needs 'm.T' to be recorded"));
 }
+
+namespace {
+// An airplane-like stop: V' = -(AR + 0.5*AB(V)) with the available deceleration AB = 10 +
+// 0.05*V in/s^2 and another AR = 2 in/s^2, from 100 in/s to the stop at 1 in/s.
+RunResult RunHalfBrakedStop(const std::string& metrics, double t_end = 20) {
+  std::string diagram = WriteTemp("stop.json", DiagramJson(R"J(
+    {"id": "ab", "type": "function", "out": "AB", "unit": "in/s^2", "expr": "10[in/s^2] + 0.05[1/s]*V"},
+    {"id": "ar", "type": "constant", "out": "AR", "unit": "in/s^2", "value": "2[in/s^2]"},
+    {"id": "a", "type": "function", "out": "VD", "unit": "in/s^2", "expr": "-(AR + 0.5*AB)"},
+    {"id": "v", "type": "integrator", "out": "V", "unit": "in/s", "in": "VD", "initial": 100},
+    {"id": "x", "type": "integrator", "out": "X", "unit": "in", "in": "V", "initial": 0})J"));
+  return RunCaseText(R"({"name": "stop", "title": "half-braked stop", "modules": [{"instance": "m", "diagram": ")" + diagram + R"("}],
+    "run": {"solver": "dopri5", "rtol": 1e-10, "atol": 1e-12, "max_step": 0.01, "t_end": )" + std::to_string(t_end) + R"(, "stop": "m.V <= 1[in/s]"},
+    "record": {"signals": ["m.V", "m.X"], "interval": 0.01}, "metrics": [
+      {"id": "DIST", "signal": "m.X", "take": "final", "unit": "in", "stop_only": true, "not_stopped_say": "travelled"},
+      {"id": "EFFD", "take": "equivalent_fraction", "signal": "m.AB", "other": "m.AR", "speed": "m.V", "target": "DIST", "unit": "1",
+       "report_if": "EFFD < 0.6", "report": "braked at less than 0.6"})" + metrics + "]}");
+}
+}  // namespace
+
+TEST_CASE("the distance-equivalent fraction of a stop braked at half the available deceleration is 0.5", "[metrics]") {
+  // The run is the shadow stop itself at eta = 0.5, so the fraction solved for its distance is
+  // 0.5 (analytic); the trapezoids over the accepted steps and the bisection add ~1e-9.
+  RunResult r = RunHalfBrakedStop("");
+  std::map<std::string, MetricValue> m;
+  for (const MetricValue& v : r.metrics) m.emplace(v.id, v);
+  CHECK_THAT(m.at("EFFD").value, WithinRel(0.5, 1e-6));
+  CHECK(m.at("EFFD").note == "braked at less than 0.6");  // its report_if holds
+  CHECK(m.at("DIST").note.empty());
+}

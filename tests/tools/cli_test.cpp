@@ -119,6 +119,26 @@ TEST_CASE("diagram_run --linear-solver: KLU and the small LU give the same stop"
   }
 }
 
+TEST_CASE("diagram_run: a run that does not meet its stop condition reports no stopping distance and exits 3", "[cli]") {
+  // The F-111 modulated stop cut at 3 s (it needs about 15 s): the distance is said as
+  // travelled, the stop's metrics (stop_only) are withheld, the summary says "stopped": false.
+  std::string summary = WriteTemp("no_stop.json", "");
+  const std::string c = SourcePath("cases/f111_flywheel_modulated.json") + " --t-end 3 --interval 0.01";
+  CommandResult r = RunCommand(kRun + " " + c + " --summary " + summary);
+  CHECK(r.status == 3);
+  CHECK_THAT(r.out, Contains("did not stop: "));
+  CHECK_THAT(r.out, Contains(" ft travelled, "));
+  CHECK_THAT(r.out, Contains(" kt at t_end"));
+  CHECK(r.out.find("stopping distance =") == std::string::npos);
+  std::ifstream in(summary);
+  skidflow::Json j = skidflow::Json::parse(in);
+  CHECK(j.at("stopped") == false);
+  CHECK(j.at("metrics").at("DIST").at("value").is_null());
+  CHECK(j.at("metrics").at("EFFD").at("value").is_null());
+  CHECK(j.at("metrics").at("PBMAX").at("value").is_number());  // not a stop's metric: kept
+  CHECK(RunCommand(kRun + " " + c + " --allow-no-stop").status == 0);
+}
+
 TEST_CASE("diagram_dot draws a case in the flow-diagram style", "[cli]") {
   CommandResult r = RunCommand(kDot + " " + kExample);
   REQUIRE(r.status == 0);
@@ -162,13 +182,14 @@ TEST_CASE("the spin-up case runs and plot_mu_slip.py draws its mu-slip curve", "
 }
 
 TEST_CASE("the README's main job runs and plot_strip_chart.py draws its strip chart", "[cli][f111]") {
-  // The first 2 s of the default F-111 case, to keep the test short.
+  // The first 2 s of the default F-111 case, to keep the test short: it has not stopped, so it
+  // says how far it got instead of a stopping distance (--allow-no-stop: exit 0).
   std::string csv = WriteTemp("f111.csv", ""), summary = WriteTemp("f111.json", "");
   std::string png = WriteTemp("f111.png", ""), svg = WriteTemp("f111.svg", "");
-  CommandResult run = RunCommand(kRun + " " + SourcePath("cases/f111_flywheel_modulated.json") + " --t-end 2 --out " + csv +
+  CommandResult run = RunCommand(kRun + " " + SourcePath("cases/f111_flywheel_modulated.json") + " --t-end 2 --allow-no-stop --out " + csv +
                                  " --summary " + summary);
   REQUIRE(run.status == 0);
-  CHECK_THAT(run.out, Contains("stopping distance = ") && Contains("antiskid efficiency") && Contains("energy balance residual"));
+  CHECK_THAT(run.out, Contains("did not stop: ") && Contains("antiskid efficiency") && Contains("energy balance residual"));
   if (RunCommand("/usr/bin/python3 -c 'import matplotlib'").status != 0) {
     WARN("python3-matplotlib is not installed; the strip chart is not drawn");
     return;
