@@ -51,8 +51,8 @@ Json RunSummaryJson(const Model& model, const Case& the_case, const RunResult& r
   }
   s["metrics"] = metrics;
   if (has_stop && !stopped)
-    s["did_not_stop"] = "did not stop: " + (not_stopped.empty() ? "" : not_stopped + " ") + "at t_end = " +
-                        FormatNumber(result.t_final, 6) + " s";
+    s["did_not_stop"] = "did not stop: " + (not_stopped.empty() ? "" : not_stopped + " ") + "(t_end = " +
+                        FormatNumber(result.t_final, 6) + " s)";
   if (!notes.empty()) s["notes"] = notes;
   return s;
 }
@@ -80,12 +80,31 @@ std::string RunSummaryText(const Json& s) {
     out += " in " + FormatNumber(s["native_build_s"].get<double>(), 3) + " s before the run";
   out += "\n";
   if (s.contains("did_not_stop")) out += "  " + s["did_not_stop"].get<std::string>() + "\n";
+  // --check-tolerance: a metric that moved by more than 0.1 % at a tenth of the tolerance is
+  // given as the range of the two runs, not as one number.
+  const Json* moved = nullptr;
+  if (s.contains("tolerance_check")) {
+    const Json& c = s["tolerance_check"];
+    moved = &c["moved"];
+    out += "  tolerance check at rtol " + FormatNumber(c["rtol"][0].get<double>(), 3) + " and " +
+           FormatNumber(c["rtol"][1].get<double>(), 3) + ": " +
+           (c["path_sensitive"].get<bool>()
+                ? "path-sensitive, the stop has no single answer: " + std::to_string(moved->size()) +
+                      " metrics move by more than 0.1 % (given as ranges)\n"
+                : "the stop's metrics move by less than 0.1 %" +
+                      (moved->empty() ? std::string() : "; " + std::to_string(moved->size()) + " others do (given as ranges)") + "\n");
+  }
   if (!s["metrics"].empty()) {
     out += "  results:\n";
     for (auto it = s["metrics"].begin(); it != s["metrics"].end(); ++it) {
       if (it.value()["value"].is_null()) continue;
-      out += "    " + it.value()["name"].get<std::string>() + " = " + FormatNumber(it.value()["value"].get<double>(), 6) +
-             " " + it.value()["unit"].get<std::string>();
+      if (moved != nullptr && moved->contains(it.key()))
+        out += "    " + it.value()["name"].get<std::string>() + " = " + FormatNumber((*moved)[it.key()][0].get<double>(), 6) +
+               " to " + FormatNumber((*moved)[it.key()][1].get<double>(), 6) + " " + it.value()["unit"].get<std::string>() +
+               " (moves with the tolerance)";
+      else
+        out += "    " + it.value()["name"].get<std::string>() + " = " + FormatNumber(it.value()["value"].get<double>(), 6) +
+               " " + it.value()["unit"].get<std::string>();
       if (it.value().contains("note")) out += " (" + it.value()["note"].get<std::string>() + ")";
       out += "\n";
     }

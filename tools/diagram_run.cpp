@@ -1,5 +1,7 @@
 // diagram_run: runs a case and writes what it recorded.
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
@@ -23,7 +25,7 @@ int main(int argc, char** argv) {
   std::string case_path, out_path, summary_path, solver, evaluation, linear_solver, rtol_relative_to;
   std::vector<std::string> sets;
   double dt = 0.0, t_end = 0.0, interval = -1.0, rtol = 0.0, atol = 0.0, max_step = -1.0;
-  bool allow_no_stop = false;
+  bool allow_no_stop = false, check_tolerance = false;
   app.add_option("case", case_path, "the case JSON file")->required();
   app.add_option("--set", sets,
                  "override a parameter: NAME=VALUE in its declared unit, or NAME=VALUE UNIT; NAME "
@@ -46,6 +48,9 @@ int main(int argc, char** argv) {
                  "so far) or current (its magnitude now)");
   app.add_option("--max-step", max_step, "override the largest step, s (0: unlimited)");
   app.add_option("--interval", interval, "override the recording interval, s (0: every step)");
+  app.add_flag("--check-tolerance", check_tolerance,
+               "run again at a tenth of rtol and atol and report every metric that moves by more than 0.1 %: "
+               "a stop whose numbers depend on the tolerance has no single answer");
   app.add_flag("--allow-no-stop", allow_no_stop,
                "exit 0 when the run reaches its end time without meeting the case's stop condition");
   try {
@@ -97,6 +102,27 @@ int main(int argc, char** argv) {
     Simulation simulation(model, c.run, c.record, c.metrics);
     RunResult result = simulation.Run();
     Json summary = RunSummaryJson(model, c, result);
+    if (check_tolerance) {
+      // The same case at a tenth of the tolerances: a metric moving by more than 0.1 % lies on
+      // a path the tolerance chooses (the stop bifurcates), and is reported as a range.
+      Case tight = c;
+      tight.run.rtol /= 10;
+      tight.run.atol /= 10;
+      Model tight_model = Link(tight, options);
+      RunResult tight_result = Simulation(tight_model, tight.run, tight.record, tight.metrics).Run();
+      Json check = {{"rtol", {c.run.rtol, tight.run.rtol}}};
+      Json moved = Json::object();
+      bool sensitive = false;  // a stop's metric (stop_only: the distance, time, efficiency) moved
+      for (std::size_t k = 0; k < result.metrics.size() && k < tight_result.metrics.size(); ++k) {
+        const double a = result.metrics[k].value, b = tight_result.metrics[k].value;
+        if (!(std::abs(a - b) > 1e-3 * std::max(std::abs(a), std::abs(b)))) continue;
+        moved[result.metrics[k].id] = {a, b};
+        sensitive = sensitive || result.metrics[k].stop_only;
+      }
+      check["moved"] = moved;
+      check["path_sensitive"] = sensitive;
+      summary["tolerance_check"] = check;
+    }
     if (!out_path.empty()) WriteFileAtomically(out_path, RecordingToCsv(result.recording));
     if (!summary_path.empty()) WriteFileAtomically(summary_path, summary.dump(2) + "\n");
     std::cout << RunSummaryText(summary);

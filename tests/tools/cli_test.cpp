@@ -139,6 +139,21 @@ TEST_CASE("diagram_run: a run that does not meet its stop condition reports no s
   CHECK(RunCommand(kRun + " " + c + " --allow-no-stop").status == 0);
 }
 
+TEST_CASE("diagram_run --check-tolerance reruns at a tenth of the tolerance and says whether the stop moves", "[cli][f111]") {
+  // The issue's target: a stop that moves by less than 0.1 % with the tolerance. The dry
+  // modulated stop is brake-limited and never releases, with no stick mode in the brake left
+  // to bifurcate on, so it must pass; its summary says so and gives one distance.
+  std::string summary = WriteTemp("tolerance.json", "");
+  CommandResult r = RunCommand(kRun + " " + SourcePath("cases/f111_flywheel_modulated.json") +
+                               " --check-tolerance --interval 0.01 --summary " + summary);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.out, Contains("tolerance check at rtol 5e-07 and 5e-08: the stop's metrics move by less than 0.1 %"));
+  std::ifstream in(summary);
+  skidflow::Json j = skidflow::Json::parse(in);
+  CHECK(j.at("tolerance_check").at("path_sensitive") == false);
+  CHECK(!j.at("tolerance_check").at("moved").contains("DIST"));
+}
+
 TEST_CASE("diagram_dot draws a case in the flow-diagram style", "[cli]") {
   CommandResult r = RunCommand(kDot + " " + kExample);
   REQUIRE(r.status == 0);
