@@ -51,7 +51,7 @@ Json RunSummaryJson(const Model& model, const Case& the_case, const RunResult& r
   }
   s["metrics"] = metrics;
   if (has_stop && !stopped)
-    s["did_not_stop"] = "did not stop: " + (not_stopped.empty() ? "" : not_stopped + " ") + "(t_end = " +
+    s["did_not_stop"] = "did not stop: " + (not_stopped.empty() ? "" : not_stopped + " ") + "(" +
                         FormatNumber(result.t_final, 6) + " s)";
   if (!notes.empty()) s["notes"] = notes;
   return s;
