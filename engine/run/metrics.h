@@ -17,6 +17,9 @@ struct MetricValue {
   std::string id, name;
   double value;  // in `unit`
   Unit unit;
+  std::string note;  // the spec's report when its report_if holds; the band a frequency lies in
+  bool stop_only = false;
+  std::string not_stopped_say;
 };
 
 class Metrics {
@@ -34,6 +37,8 @@ class Metrics {
 
  private:
   struct Item;
+  void CompileFraction(Item& item, const Dimension& signal_dimension, const Model& model, Diagnostics& d) const;
+  void CompileReport(Item& item, Diagnostics& d) const;
   std::vector<std::unique_ptr<Item>> items_;
 };
 

@@ -4,7 +4,7 @@ namespace skidflow {
 
 namespace {
 const char* const kTakes[] = {"initial", "final", "max", "min", "mean", "integral",
-                              "rising_count", "rising_rate", "dominant_frequency", "expr"};
+                              "rising_count", "rising_rate", "dominant_frequency", "expr", "equivalent_fraction"};
 
 }  // namespace
 
@@ -31,7 +31,8 @@ std::vector<MetricSpec> ParseMetrics(const Json& value, const Location& where, c
     Location item = at;
     item.pointer = PointerTo(at.pointer, i);
     ObjectReader r(list[i], item, d);
-    r.AllowOnly({"id", "name", "signal", "take", "expr", "while", "unit", "level", "description"});
+    r.AllowOnly({"id", "name", "signal", "take", "expr", "while", "unit", "level", "description", "other", "speed",
+                 "target", "report_if", "report", "stop_only", "not_stopped_say", "bands"});
     MetricSpec s;
     s.where = item;
     s.id = r.RequireString("id");
@@ -43,6 +44,35 @@ std::vector<MetricSpec> ParseMetrics(const Json& value, const Location& where, c
     s.unit_text = r.OptionalString("unit", "1");
     s.level = r.OptionalNumber("level", 0.0);
     r.OptionalString("description");
+    s.other = r.OptionalString("other");
+    s.speed = r.OptionalString("speed");
+    s.target = r.OptionalString("target");
+    s.report_if = r.OptionalString("report_if");
+    s.report = r.OptionalString("report");
+    if (const Json* v = r.Get("stop_only")) {
+      if (v->is_boolean()) s.stop_only = v->get<bool>();
+      else r.Problem("stop_only", "expected true or false, got " + std::string(v->type_name()));
+    }
+    s.not_stopped_say = r.OptionalString("not_stopped_say");
+    if (list[i].contains("bands")) {
+      const Json& bands = list[i].at("bands");
+      Location at_bands = item;
+      at_bands.pointer = item.pointer + "/bands";
+      if (!bands.is_array()) d.Add(at_bands, "expected an array of {\"name\", \"from\", \"to\"} (Hz)");
+      else
+        for (std::size_t k = 0; k < bands.size(); ++k) {
+          Location at_band = at_bands;
+          at_band.pointer = PointerTo(at_bands.pointer, k);
+          ObjectReader b(bands[k], at_band, d);
+          b.AllowOnly({"name", "from", "to"});
+          FrequencyBand band{b.RequireString("name"), b.OptionalNumber("from", 0.0), b.OptionalNumber("to", 0.0)};
+          if (b.ok() && !(band.from < band.to)) b.Problem("to", "a band needs from < to");
+          if (b.ok()) s.bands.push_back(band);
+        }
+    }
+    if (s.report_if.empty() != s.report.empty()) r.Problem("", "\"report_if\" and \"report\" go together");
+    if (s.take == "equivalent_fraction" && (s.other.empty() || s.speed.empty() || s.target.empty()))
+      r.Problem("", "a metric taken as equivalent_fraction needs \"other\", \"speed\" and \"target\"");
     bool known = false;
     for (const char* t : kTakes) known = known || s.take == t;
     if (!s.take.empty() && !known) {
