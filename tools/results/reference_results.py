@@ -52,7 +52,8 @@ def case_path(relative):
 def record(build, out):
     out.mkdir(parents=True, exist_ok=True)
     for name, relative, extra in CASES:
-        command = [str(build / "diagram_run"), str(case_path(relative)), *extra,
+        # A run cut short by --t-end is a reference too, not a failure.
+        command = [str(build / "diagram_run"), str(case_path(relative)), *extra, "--allow-no-stop",
                    "--out", str(out / f"{name}.csv"), "--summary", str(out / f"{name}.json")]
         result = subprocess.run(command, capture_output=True, text=True)
         if result.returncode != 0:
