@@ -15,6 +15,8 @@ add_executable(skidflow_tests
   solvers/solver_test.cpp
   spec/bad_input_test.cpp
   spec/case_test.cpp
+  spec/loader_test.cpp
+  spec/composite_test.cpp
   diagrams/repository_test.cpp
   run/trim_metrics_test.cpp
   run/native_test.cpp

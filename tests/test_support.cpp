@@ -1,5 +1,6 @@
 #include "tests/test_support.h"
 
+#include <algorithm>
 #include <atomic>
 #include <catch2/catch.hpp>
 #include <cstdio>
@@ -40,6 +41,18 @@ std::string WriteTemp(const std::string& name, const std::string& content) {
   return p.string();
 }
 
+std::string NewTempFolder() {
+  std::string marker = WriteTemp("folder", "");
+  std::filesystem::remove(marker);
+  return std::filesystem::path(marker).parent_path().string();
+}
+
+std::string WriteFile(const std::string& folder, const std::string& name, const std::string& content) {
+  std::filesystem::path p = std::filesystem::path(folder) / name;
+  std::ofstream(p) << content;
+  return p.string();
+}
+
 std::string SourcePath(const std::string& relative) { return std::string(SKIDFLOW_SOURCE_DIR) + "/" + relative; }
 
 Model LinkDiagramText(const std::string& json, bool open_inputs) {
@@ -54,6 +67,23 @@ std::vector<std::string> JsonFilesUnder(const std::string& folder) {
     if (entry.is_regular_file() && entry.path().extension() == ".json") files.push_back(entry.path().string());
   std::sort(files.begin(), files.end());
   return files;
+}
+
+std::vector<std::string> CaseFiles() {
+  std::vector<std::string> files = JsonFilesUnder("cases");
+  const std::string metrics = SourcePath("cases/metrics/");
+  files.erase(std::remove_if(files.begin(), files.end(), [&](const std::string& f) { return f.rfind(metrics, 0) == 0; }),
+              files.end());
+  return files;
+}
+
+std::string CaseErrorOf(const std::string& path) {
+  try {
+    Link(LoadCase(path));
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
 }
 
 Model LinkDiagramFile(const std::string& relative_path) {
@@ -116,6 +146,19 @@ std::string DiagramJson(const std::string& blocks, const std::string& parameters
   "parameters": {)" + parameters + R"(},
   "blocks": [)" + blocks + "]}";
 }
+
+const std::string kWheelDiagram = DiagramJson(R"(
+  {"id": "4.1", "type": "function", "out": "WD", "unit": "1/s^2", "expr": "(T - K*W)/I"},
+  {"id": "4.2", "type": "integrator", "out": "W", "in": "WD", "initial": "W0"})",
+  R"("I": {"value": 2, "unit": "lbf*in*s^2", "source": "test"},
+     "K": {"value": 4, "unit": "lbf*in*s", "source": "test"},
+     "W0": {"value": 0, "unit": "1/s", "source": "test"})",
+  R"({"name": "T", "unit": "lbf*in"})", R"({"name": "W", "unit": "1/s"})");
+const std::string kTorqueDiagram = DiagramJson(R"(
+  {"id": "1", "type": "constant", "out": "TL", "value": "TQ"},
+  {"id": "2", "type": "constant", "out": "TR", "value": "TQ"})",
+  R"("TQ": {"value": 8, "unit": "lbf*in", "source": "test"})", "",
+  R"({"name": "TL", "unit": "lbf*in"}, {"name": "TR", "unit": "lbf*in"})");
 
 }  // namespace skidflow::test
 

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/spec/case.h"
+#include "engine/spec/loader.h"
 #include "engine/model/linker.h"
 #include "engine/model/model.h"
 #include "engine/run/simulation.h"
@@ -13,10 +13,17 @@ namespace skidflow::test {
 
 // Writes `content` to a fresh file named `name` in the tests' temporary folder; returns its path.
 std::string WriteTemp(const std::string& name, const std::string& content);
+// A fresh empty folder in the tests' temporary folder, for files that name each other.
+std::string NewTempFolder();
+// Writes `content` to `folder`/`name`; returns its path.
+std::string WriteFile(const std::string& folder, const std::string& name, const std::string& content);
 // The repository's root folder.
 std::string SourcePath(const std::string& relative);
 // Every .json file below a repository folder, sorted.
 std::vector<std::string> JsonFilesUnder(const std::string& folder);
+// Every case in the repository: the .json files below cases/ but for cases/metrics/, which
+// holds the metrics lists cases name.
+std::vector<std::string> CaseFiles();
 
 // Links a diagram given as JSON text, alone; with open inputs, its interface inputs are
 // external signals the test sets.
@@ -25,6 +32,8 @@ Model LinkDiagramText(const std::string& json, bool open_inputs = true);
 Model LinkDiagramFile(const std::string& relative_path);
 // The message of the InputError that linking the diagram raises ("" if it links).
 std::string LinkErrorOf(const std::string& json, bool open_inputs = true);
+// The message of the InputError that loading and linking the case file raises ("" if none).
+std::string CaseErrorOf(const std::string& path);
 // Runs a diagram alone (it must have no open inputs) with these settings.
 RunResult RunDiagramText(const std::string& json, const RunSettings& run, const RecordSettings& record = {});
 
@@ -45,6 +54,10 @@ CommandResult RunCommand(const std::string& command);
 }  // namespace skidflow::test
 
 namespace skidflow::test {
+
+// A wheel, WD = (T - K*W)/I, W = integral of WD, with interface T in, W out; and a torque
+// source giving TL = TR = TQ. Their steady state W = T/K is the tests' analytic reference.
+extern const std::string kWheelDiagram, kTorqueDiagram;
 
 // A diagram's JSON text around the given blocks (a JSON array's contents), parameters (an
 // object's contents) and interface lists.

@@ -4,7 +4,8 @@
 #include <cstdlib>
 #include <iostream>
 
-#include "engine/spec/case.h"
+#include "engine/spec/loader.h"
+#include "engine/spec/composite.h"
 #include "engine/spec/diagram.h"
 #include "engine/report/dot_export.h"
 #include "engine/model/linker.h"
@@ -39,11 +40,12 @@ int main(int argc, char** argv) {
   }
   try {
     Json json = LoadJsonFile(path);
-    Case c = IsDiagramJson(json) ? SingleDiagramCase(path) : ParseCase(json, path);
+    bool alone = IsDiagramJson(json) || IsCompositeJson(json);  // else a case
+    Case c = alone ? SingleDiagramCase(path) : LoadCase(path);
     LinkOptions options;
-    options.open_inputs = IsDiagramJson(json);
+    options.open_inputs = alone;
     Model model = Link(c, options);
-    std::string title = IsDiagramJson(json) ? path : c.title;
+    std::string title = alone ? path : c.title;
     std::string dot = ModelToDot(model, title);
     if (out_path.empty()) {
       std::cout << dot;

@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <iostream>
 
-#include "engine/spec/case.h"
+#include "engine/spec/loader.h"
 #include "engine/model/linker.h"
 #include "engine/report/output_files.h"
 #include "engine/run/simulation.h"

@@ -3,7 +3,7 @@
 ground speed, slip ratio, brake pressure, brake torque, tire drag force and strut load against
 time, from a diagram_run CSV (the F-111 flywheel cases record these signals).
 
-  build/diagram_run cases/f111_flywheel_modulated.json --out out/f111.csv
+  build/diagram_run cases/f111/modulated.json --out out/f111.csv
   tools/plot_strip_chart.py out/f111.csv out/f111.png out/f111.svg [--title TEXT]
 """
 import argparse

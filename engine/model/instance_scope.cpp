@@ -22,7 +22,7 @@ double ConvertOverride(const Json& value, const Unit& target, std::string* probl
 
 InstanceScope::InstanceScope(const ModuleInstance& module, std::shared_ptr<const Diagram> diagram)
     : module_(module), diagram_(std::move(diagram)) {
-  for (const auto& [local, global] : module_.bind) bind_[local] = global;
+  for (const Binding& b : module_.bind) bind_[b.local] = b.global;
   for (const SignalDecl& s : diagram_->inputs) local_signals_.insert(s.name);
   for (const BlockDecl& b : diagram_->blocks) local_signals_.insert(b.out);
   for (const ParameterDecl& p : diagram_->parameters) {
@@ -41,14 +41,9 @@ std::string InstanceScope::GlobalName(const std::string& local) const {
 }
 
 void InstanceScope::BindInterface(Diagnostics& diagnostics) {
-  for (const auto& [local, global] : module_.bind) {
-    Location at = module_.where;
-    at.pointer += "/bind/" + local;
-    if (!diagram_->FindInput(local) && !diagram_->FindOutput(local))
-      diagnostics.Add(at, "'" + local + "' is not an interface signal of diagram " + diagram_->name);
-    if (global.empty() || global.find('.') != std::string::npos)
-      diagnostics.Add(at, "'" + global + "' is not a global signal name (no dots: those are instance-internal)");
-  }
+  for (const Binding& b : module_.bind)
+    if (!diagram_->FindInput(b.local) && !diagram_->FindOutput(b.local))
+      diagnostics.Add(b.where, "'" + b.local + "' is not an interface signal of diagram " + diagram_->name);
 }
 
 void InstanceScope::DeclareProducedSignals(SignalTable& signals, Diagnostics& diagnostics) {

@@ -29,7 +29,8 @@ class InstanceScope {
   // The global name of a local signal name.
   std::string GlobalName(const std::string& local) const;
 
-  // Checks the "bind" map against the diagram's interface.
+  // Checks the "bind" map against the diagram's interface (the global names are checked when
+  // the case is read).
   void BindInterface(Diagnostics& diagnostics);
   // Registers every block's output as a global signal with its unit.
   void DeclareProducedSignals(SignalTable& signals, Diagnostics& diagnostics);

@@ -1,6 +1,7 @@
 #include "engine/model/linker.h"
 
 #include <cmath>
+#include <functional>
 #include <map>
 #include <set>
 
@@ -194,10 +195,11 @@ class Linker {
   Linker(const Case& c, const LinkOptions& options) : case_(c), options_(options) {}
 
   Model Run() {
-    LoadDiagrams();
+    for (const ModuleInstance& m : case_.modules)
+      if (m.diagram == nullptr)
+        diagnostics_.Add(m.where, "instance '" + m.name + "' has no diagram: read the case with LoadCase (engine/spec/loader.h)");
     diagnostics_.ThrowIfAny();
-    for (std::size_t i = 0; i < case_.modules.size(); ++i)
-      scopes_.push_back(std::make_unique<InstanceScope>(case_.modules[i], diagrams_[i]));
+    for (const ModuleInstance& m : case_.modules) scopes_.push_back(std::make_unique<InstanceScope>(m, m.diagram));
     for (auto& scope : scopes_) scope->BindInterface(diagnostics_);
     for (auto& scope : scopes_) scope->DeclareProducedSignals(signals_, diagnostics_);
     for (auto& scope : scopes_) scope->ConnectInputs(signals_, options_.open_inputs, diagnostics_);
@@ -216,26 +218,18 @@ class Linker {
   }
 
  private:
-  void LoadDiagrams() {
-    std::map<std::string, std::shared_ptr<const Diagram>> cache;
-    for (const ModuleInstance& m : case_.modules) {
-      auto it = cache.find(m.diagram_path);
-      if (it == cache.end()) {
-        try {
-          it = cache.emplace(m.diagram_path, std::make_shared<const Diagram>(LoadDiagram(m.diagram_path))).first;
-        } catch (const InputError& e) {
-          for (const Problem& p : e.problems()) diagnostics_.Add(p.where, p.message);
-          diagrams_.push_back(nullptr);
-          continue;
-        }
-      }
-      diagrams_.push_back(it->second);
-    }
-  }
-
+  // "instance.PARAM" (the instance itself may be "composite.instance"), a composite's
+  // parameter (passed down to its instances), or "PARAM" of the one instance that has it.
   void ApplyOverrides() {
-    auto apply = [&](const ValueOverride& o) {
-      std::size_t dot = o.name.find('.');
+    std::function<void(const ValueOverride&)> apply = [&](const ValueOverride& o) {
+      for (const ParameterAlias& alias : case_.aliases)
+        if (alias.name == o.name) {
+          Json value = o.value;
+          if (value.is_number()) value = Json{{"value", o.value}, {"unit", alias.unit_text}};
+          for (const std::string& target : alias.targets) apply(ValueOverride{target, value, o.where});
+          return;
+        }
+      std::size_t dot = o.name.rfind('.');
       if (dot != std::string::npos) {
         std::string instance = o.name.substr(0, dot);
         for (auto& scope : scopes_)
@@ -345,7 +339,6 @@ class Linker {
   const Case& case_;
   const LinkOptions& options_;
   Diagnostics diagnostics_;
-  std::vector<std::shared_ptr<const Diagram>> diagrams_;
   std::vector<std::unique_ptr<InstanceScope>> scopes_;
   SignalTable signals_;
   std::vector<std::unique_ptr<Block>> built_;

@@ -1,7 +1,10 @@
-# skidflow_spec: the input files: diagrams, cases, metric specs.
+# skidflow_spec: the input files: diagrams, cases, metric specs, composites; the loader reads them all.
 skidflow_layer(skidflow_spec
   SOURCES
     diagram.cpp
     metric_spec.cpp
     case.cpp
+    case_inheritance.cpp
+    composite.cpp
+    loader.cpp
   DEPENDS skidflow_expr skidflow_solvers)

@@ -8,16 +8,17 @@
 
 namespace skidflow {
 
-namespace {
-
 bool IsValueSpec(const Json& v) {
   if (v.is_number()) return true;
   return v.is_object() && v.size() == 2 && v.contains("value") && v.contains("unit") &&
          v.at("value").is_number() && v.at("unit").is_string();
 }
 
+namespace {
+
+// With `names`, a value may also be a string: a composite parameter's name.
 void ReadOverrides(const Json& object, const Location& where, Diagnostics& d,
-                   std::vector<ValueOverride>& out) {
+                   std::vector<ValueOverride>& out, bool names = false) {
   if (!object.is_object()) {
     d.Add(where, "expected an object of NAME: value");
     return;
@@ -25,8 +26,9 @@ void ReadOverrides(const Json& object, const Location& where, Diagnostics& d,
   for (auto it = object.begin(); it != object.end(); ++it) {
     Location at = where;
     at.pointer = PointerTo(where.pointer, it.key());
-    if (!IsValueSpec(it.value())) {
-      d.Add(at, "expected a number or {\"value\": number, \"unit\": \"...\"}");
+    if (!IsValueSpec(it.value()) && !(names && it.value().is_string())) {
+      d.Add(at, std::string("expected a number or {\"value\": number, \"unit\": \"...\"}") +
+                    (names ? " or a parameter of the composite" : ""));
       continue;
     }
     out.push_back(ValueOverride{it.key(), it.value(), at});
@@ -44,15 +46,8 @@ double PositiveNumber(ObjectReader& r, const std::string& key, double fallback, 
 
 }  // namespace
 
-Case ParseCase(const Json& json, const std::string& path) {
-  Diagnostics d;
-  Case c;
-  c.path = path;
-  ObjectReader top(json, Location{path, "", "", ""}, d);
-  top.AllowOnly({"name", "title", "notes", "modules", "parameters", "initial", "run", "record", "trim", "metrics"});
-  if (const Json* m = top.Get("metrics")) c.metrics = ParseMetrics(*m, top.At("metrics"), path, d);
-  c.name = top.RequireString("name");
-  c.title = top.RequireString("title");
+std::vector<ModuleInstance> ParseModules(ObjectReader& top, Diagnostics& d, bool parameter_names) {
+  std::vector<ModuleInstance> out;
   if (const Json* modules = top.Require("modules")) {
     if (!modules->is_array() || modules->empty()) {
       top.Problem("modules", "expected a non-empty array of module instances");
@@ -67,7 +62,7 @@ Case ParseCase(const Json& json, const std::string& path) {
         m.name = r.RequireString("instance");
         m.where = at;
         std::string diagram = r.RequireString("diagram");
-        if (!diagram.empty()) m.diagram_path = PathRelativeTo(path, diagram);
+        m.diagram_path = diagram;  // as written: the loader resolves it against the file that says it
         if (!m.name.empty() && !names.insert(m.name).second)
           r.Problem("instance", "instance name '" + m.name + "' is used twice");
         if (m.name.find('.') != std::string::npos)
@@ -76,15 +71,35 @@ Case ParseCase(const Json& json, const std::string& path) {
           if (!bind->is_object()) r.Problem("bind", "expected an object of INTERFACE_NAME: GLOBAL_NAME");
           else
             for (auto it = bind->begin(); it != bind->end(); ++it) {
-              if (!it.value().is_string()) r.Problem("bind/" + it.key(), "expected a signal name");
-              else m.bind.emplace_back(it.key(), it.value().get<std::string>());
+              if (!it.value().is_string()) {
+                r.Problem("bind/" + it.key(), "expected a signal name");
+                continue;
+              }
+              Binding b{it.key(), it.value().get<std::string>(), r.At("bind")};
+              b.where.pointer = PointerTo(b.where.pointer, it.key());
+              if (b.global.empty() || b.global.find('.') != std::string::npos)
+                d.Add(b.where, "'" + b.global + "' is not a global signal name (no dots: those are instance-internal)");
+              m.bind.push_back(b);
             }
         }
-        if (const Json* params = r.Get("parameters")) ReadOverrides(*params, r.At("parameters"), d, m.parameters);
-        c.modules.push_back(m);
+        if (const Json* params = r.Get("parameters"))
+          ReadOverrides(*params, r.At("parameters"), d, m.parameters, parameter_names);
+        out.push_back(m);
       }
     }
   }
+  return out;
+}
+
+Case ParseCase(const Json& json, const std::string& path, Diagnostics& d) {
+  Case c;
+  c.path = path;
+  ObjectReader top(json, Location{path, "", "", ""}, d);
+  top.AllowOnly({"name", "title", "notes", "modules", "parameters", "initial", "run", "record", "trim", "metrics"});
+  if (const Json* m = top.Get("metrics")) c.metrics = ParseMetrics(*m, top.At("metrics"), d);
+  c.name = top.RequireString("name");
+  c.title = top.RequireString("title");
+  c.modules = ParseModules(top, d, false);
   if (const Json* p = top.Get("parameters")) ReadOverrides(*p, top.At("parameters"), d, c.parameters);
   if (const Json* p = top.Get("initial")) ReadOverrides(*p, top.At("initial"), d, c.initial);
   if (const Json* run = top.Require("run")) {
@@ -133,7 +148,8 @@ Case ParseCase(const Json& json, const std::string& path) {
   if (const Json* trim = top.Get("trim")) {
     auto stage = [&](const Json& stage_json, const Location& where) {
       ObjectReader r(stage_json, where, d);
-      r.AllowOnly({"vary", "zero", "guess"});
+      r.AllowOnly({"stage", "vary", "zero", "guess"});  // "stage": a name, for cases that extend this one
+      r.OptionalString("stage");
       RunSettings::TrimStage st;
       if (const Json* guess = r.Get("guess")) {
         if (!guess->is_object()) r.Problem("guess", "expected an object of STATE: \"expression of signals\"");
@@ -173,21 +189,6 @@ Case ParseCase(const Json& json, const std::string& path) {
       stage(*trim, top.At("trim"));
     }
   }
-  d.ThrowIfAny();
-  return c;
-}
-
-Case LoadCase(const std::string& path) { return ParseCase(LoadJsonFile(path), path); }
-
-Case SingleDiagramCase(const std::string& diagram_path) {
-  Case c;
-  c.path = diagram_path;
-  c.name = "diagram";
-  ModuleInstance m;
-  m.name = "";
-  m.diagram_path = diagram_path;
-  m.where = Location{diagram_path, "", "", ""};
-  c.modules.push_back(m);
   return c;
 }
 

@@ -10,16 +10,21 @@
 //     "record": {"signals": ["VF", "brake.XP"], "interval": 0.01},
 //     "trim": [{"vary": ["Z", "ZWM"], "zero": ["ZD", "ZWMD"]}] }   (stages, solved in order)
 //
-// Diagram paths are relative to the case file. An instance's interface signals bind to global
-// names (by default their own names); its internal signals are prefixed "instance.".
+// Diagram paths are relative to the file that names them. An instance's interface signals bind
+// to global names (by default their own names); its internal signals are prefixed "instance.".
 // Parameter values: a number (in the parameter's declared unit) or {"value", "unit"}.
+// A case may extend another ("extends", engine/spec/case_inheritance.h) and an instance's
+// file may be a composite of instances (engine/spec/composite.h); both are resolved when the
+// case is loaded (engine/spec/loader.h), so a Case holds flat instances, each with its diagram.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "engine/core/json_file.h"
+#include "engine/spec/diagram.h"
 #include "engine/spec/metric_spec.h"
 
 namespace skidflow {
@@ -30,12 +35,27 @@ struct ValueOverride {
   Location where;
 };
 
-struct ModuleInstance {
-  std::string name;
-  std::string diagram_path;  // resolved against the case file's folder
-  std::vector<std::pair<std::string, std::string>> bind;  // interface name -> global name
-  std::vector<ValueOverride> parameters;                  // names without the instance prefix
+struct Binding {
+  std::string local, global;  // interface name -> global name
   Location where;
+};
+
+struct ModuleInstance {
+  std::string name;          // "brake", or "left_gear.brake" inside a composite instance
+  std::string diagram_path;  // resolved (by the loader) against the folder of the file that names it
+  std::shared_ptr<const Diagram> diagram;  // read by the loader; one per file, shared
+  std::vector<Binding> bind;
+  std::vector<ValueOverride> parameters;  // names without the instance prefix
+  Location where;
+};
+
+// A composite instance's parameter ("left_gear.CB1"): setting it sets each instance parameter
+// it is passed down to ("left_gear.brake.CB1", ...).
+struct ParameterAlias {
+  std::string name;
+  std::vector<std::string> targets;
+  Location where;
+  std::string unit_text;  // the composite's declared unit: a plain number given for it is in this unit
 };
 
 struct RunSettings {
@@ -79,6 +99,7 @@ struct RecordSettings {
 struct Case {
   std::string path, name, title;
   std::vector<ModuleInstance> modules;
+  std::vector<ParameterAlias> aliases;
   std::vector<ValueOverride> parameters;  // "instance.PARAM"
   std::vector<ValueOverride> initial;     // global signal name of a stateful block's output
   RunSettings run;
@@ -86,11 +107,18 @@ struct Case {
   std::vector<MetricSpec> metrics;
 };
 
-Case LoadCase(const std::string& path);
-Case ParseCase(const Json& json, const std::string& path);
+// True for a parameter value: a number, or {"value": number, "unit": "..."}.
+bool IsValueSpec(const Json& value);
 
-// A case of one diagram, for running or drawing a diagram alone (instance name "").
-Case SingleDiagramCase(const std::string& diagram_path);
+// Reads the "modules" array of a case or a composite (engine/spec/composite.h): instances
+// with unique names, binds and parameter values; with `parameter_names`, a parameter may
+// also be given as the name of a composite's parameter (a string). Diagram paths as written.
+std::vector<ModuleInstance> ParseModules(ObjectReader& owner, Diagnostics& diagnostics, bool parameter_names);
+
+// Reads a case's own JSON (its "extends" resolved, its metrics file inlined): what it says,
+// without its diagrams. Problems are added to `diagnostics`. Reading files is the loader's
+// job (engine/spec/loader.h: LoadCase, SingleDiagramCase).
+Case ParseCase(const Json& json, const std::string& path, Diagnostics& diagnostics);
 
 // Reads a --set argument "NAME=VALUE" or "NAME=VALUE UNIT" into an override.
 ValueOverride ParseSetArgument(const std::string& text);

@@ -81,12 +81,7 @@ void ReadSignals(const Json& list, const Location& where, Diagnostics& d,
 
 }  // namespace
 
-Diagram ParseDiagram(const Json& json, const std::string& path) {
-  Diagnostics d;
-  Diagram diagram;
-  diagram.path = path;
-  ObjectReader top(json, Location{path, "", "", ""}, d);
-  top.AllowOnly({"name", "title", "source", "notes", "interface", "parameters", "blocks"});
+void ReadModuleHeader(ObjectReader& top, Diagnostics& d, Diagram& diagram) {
   diagram.name = top.RequireString("name");
   diagram.title = top.RequireString("title");
   diagram.source = top.RequireString("source");
@@ -123,6 +118,15 @@ Diagram ParseDiagram(const Json& json, const std::string& path) {
       }
     }
   }
+}
+
+Diagram ParseDiagram(const Json& json, const std::string& path) {
+  Diagnostics d;
+  Diagram diagram;
+  diagram.path = path;
+  ObjectReader top(json, Location{path, "", "", ""}, d);
+  top.AllowOnly({"name", "title", "source", "notes", "interface", "parameters", "blocks"});
+  ReadModuleHeader(top, d, diagram);
   const Json* blocks = top.Require("blocks");
   if (blocks != nullptr && !blocks->is_array()) top.Problem("blocks", "expected an array of blocks");
   if (blocks != nullptr && blocks->is_array()) {

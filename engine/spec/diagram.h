@@ -63,6 +63,10 @@ const std::vector<std::string>& CommonBlockKeys();
 Diagram LoadDiagram(const std::string& path);
 Diagram ParseDiagram(const Json& json, const std::string& path);
 
+// Reads what a diagram and a composite (engine/spec/composite.h) both have: "name", "title",
+// "source", "interface" and "parameters".
+void ReadModuleHeader(ObjectReader& top, Diagnostics& diagnostics, Diagram& into);
+
 // True if the JSON looks like a diagram (has "blocks"), false if like a case.
 bool IsDiagramJson(const Json& json);
 

@@ -8,20 +8,7 @@ const char* const kTakes[] = {"initial", "final", "max", "min", "mean", "integra
 
 }  // namespace
 
-std::vector<MetricSpec> ParseMetrics(const Json& value, const Location& where, const std::string& case_path,
-                                     Diagnostics& d) {
-  Json list = value;
-  Location at = where;
-  if (value.is_string()) {
-    std::string path = PathRelativeTo(case_path, value.get<std::string>());
-    try {
-      list = LoadJsonFile(path);
-    } catch (const InputError& e) {
-      for (const Problem& p : e.problems()) d.Add(p.where, p.message);
-      return {};
-    }
-    at = Location{path, "", "", ""};
-  }
+std::vector<MetricSpec> ParseMetrics(const Json& list, const Location& at, Diagnostics& d) {
   std::vector<MetricSpec> specs;
   if (!list.is_array()) {
     d.Add(at, "expected an array of metrics (or the path of a JSON file holding one)");

@@ -23,9 +23,8 @@ struct MetricSpec {
   Location where;
 };
 
-// Reads a "metrics" value: an inline array, or a path (relative to the case) to a JSON file
-// holding the array. Problems are added to `diagnostics`.
-std::vector<MetricSpec> ParseMetrics(const Json& value, const Location& where, const std::string& case_path,
-                                     Diagnostics& diagnostics);
+// Reads a case's "metrics" array (a metrics file named by the case is read, and put in its
+// place, by the loader: engine/spec/loader.h). Problems are added to `diagnostics`.
+std::vector<MetricSpec> ParseMetrics(const Json& list, const Location& where, Diagnostics& diagnostics);
 
 }  // namespace skidflow

@@ -23,7 +23,7 @@ struct Stop {
 };
 
 Stop RunF111(const std::string& variant, int surface, const std::function<void(Case&)>& modify = {}) {
-  Case c = LoadCase(SourcePath("cases/f111_flywheel_" + variant + ".json"));
+  Case c = LoadCase(SourcePath("cases/f111/" + variant + ".json"));
   if (modify) modify(c);
   LinkOptions options;
   options.overrides.push_back(ParseSetArgument("runway.SURFACE=" + std::to_string(surface)));

@@ -3,7 +3,6 @@
 #include <filesystem>
 
 #include "engine/core/error.h"
-#include "engine/core/json_file.h"
 #include "engine/model/linker.h"
 #include "tests/test_support.h"
 
@@ -22,11 +21,10 @@ TEST_CASE("every diagram in the repository links and is dimensionally consistent
 }
 
 TEST_CASE("every case in the repository links and is dimensionally consistent", "[repository][dimension]") {
-  std::vector<std::string> files = JsonFilesUnder("cases");
+  std::vector<std::string> files = CaseFiles();
   REQUIRE_FALSE(files.empty());
   for (const std::string& file : files) {
     INFO(file);
-    if (LoadJsonFile(file).is_array()) continue;  // a metrics list, checked by the cases naming it
     try {
       Case c = LoadCase(file);
       Model model = Link(c);

@@ -8,7 +8,6 @@
 #include <cmath>
 
 #include "engine/model/jacobian_pattern.h"
-#include "engine/core/json_file.h"
 #include "tests/test_support.h"
 
 using namespace skidflow;
@@ -57,8 +56,7 @@ void RequirePatternHoldsAndGroupsPartition(Model& model) {
 }  // namespace
 
 TEST_CASE("the Jacobian pattern holds every dependency of every case in the repository", "[jacobian]") {
-  for (const std::string& file : JsonFilesUnder("cases")) {
-    if (LoadJsonFile(file).is_array()) continue;  // a metrics list
+  for (const std::string& file : CaseFiles()) {
     INFO(file);
     Case c = LoadCase(file);
     Model model = Link(c);

@@ -8,7 +8,6 @@
 #include <filesystem>
 
 #include "engine/core/error.h"
-#include "engine/core/json_file.h"
 #include "engine/run/native_evaluation.h"
 #include "tests/test_support.h"
 
@@ -58,8 +57,7 @@ void RequireNativeEqualsInterpreted(Model& model) {
 }  // namespace
 
 TEST_CASE("native code equals the interpreter on every case of the repository", "[native]") {
-  for (const std::string& file : JsonFilesUnder("cases")) {
-    if (LoadJsonFile(file).is_array()) continue;  // a metrics list
+  for (const std::string& file : CaseFiles()) {
     INFO(file);
     Case c = LoadCase(file);
     Model model = Link(c);

@@ -11,23 +11,9 @@ using Catch::Matchers::Contains;
 using Catch::Matchers::WithinRel;
 
 namespace {
-// A wheel: WD = (T - K*W)/I, W = integral of WD; its interface is T in, W out.
-const std::string kWheel = DiagramJson(R"(
-  {"id": "4.1", "type": "function", "out": "WD", "unit": "1/s^2", "expr": "(T - K*W)/I"},
-  {"id": "4.2", "type": "integrator", "out": "W", "in": "WD", "initial": "W0"})",
-  R"("I": {"value": 2, "unit": "lbf*in*s^2", "source": "test"},
-     "K": {"value": 4, "unit": "lbf*in*s", "source": "test"},
-     "W0": {"value": 0, "unit": "1/s", "source": "test"})",
-  R"({"name": "T", "unit": "lbf*in"})", R"({"name": "W", "unit": "1/s"})");
-const std::string kTorque = DiagramJson(R"(
-  {"id": "1", "type": "constant", "out": "TL", "value": "TQ"},
-  {"id": "2", "type": "constant", "out": "TR", "value": "TQ"})",
-  R"("TQ": {"value": 8, "unit": "lbf*in", "source": "test"})", "",
-  R"({"name": "TL", "unit": "lbf*in"}, {"name": "TR", "unit": "lbf*in"})");
-
 std::string TwoWheelCase(const std::string& extra) {
-  std::string wheel = WriteTemp("wheel.json", kWheel);
-  std::string torque = WriteTemp("torque.json", kTorque);
+  std::string wheel = WriteTemp("wheel.json", kWheelDiagram);
+  std::string torque = WriteTemp("torque.json", kTorqueDiagram);
   return R"({"name": "two", "title": "two wheels",
     "modules": [
       {"instance": "torque", "diagram": ")" + torque + R"("},
@@ -98,8 +84,8 @@ TEST_CASE("bad overrides are errors that say why", "[case][bad-input]") {
 }
 
 TEST_CASE("an unbound second instance gives two producers", "[case][bad-input]") {
-  std::string wheel = WriteTemp("wheel.json", kWheel);
-  std::string torque = WriteTemp("torque.json", kTorque);
+  std::string wheel = WriteTemp("wheel.json", kWheelDiagram);
+  std::string torque = WriteTemp("torque.json", kTorqueDiagram);
   std::string text = R"({"name": "two", "title": "t", "modules": [
       {"instance": "torque", "diagram": ")" + torque + R"(", "bind": {"TL": "T", "TR": "T2"}},
       {"instance": "left", "diagram": ")" + wheel + R"("},

@@ -161,7 +161,7 @@ TEST_CASE("the README's main job runs and plot_strip_chart.py draws its strip ch
   // The first 2 s of the default F-111 case, to keep the test short.
   std::string csv = WriteTemp("f111.csv", ""), summary = WriteTemp("f111.json", "");
   std::string png = WriteTemp("f111.png", ""), svg = WriteTemp("f111.svg", "");
-  CommandResult run = RunCommand(kRun + " " + SourcePath("cases/f111_flywheel_modulated.json") + " --t-end 2 --out " + csv +
+  CommandResult run = RunCommand(kRun + " " + SourcePath("cases/f111/modulated.json") + " --t-end 2 --out " + csv +
                                  " --summary " + summary);
   REQUIRE(run.status == 0);
   CHECK_THAT(run.out, Contains("stopping distance = ") && Contains("antiskid efficiency") && Contains("energy balance residual"));

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/spec/case.h"
+#include "engine/spec/loader.h"
 #include "engine/model/linker.h"
 
 using namespace skidflow;

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/spec/case.h"
+#include "engine/spec/loader.h"
 #include "engine/model/linker.h"
 #include "engine/run/native_evaluation.h"
 #include "engine/solvers/rk4.h"
@@ -106,7 +106,7 @@ void BM_TwinRk4Run_BrakeLine(benchmark::State& state) {
 BENCHMARK(BM_TwinRk4Run_BrakeLine)->Unit(benchmark::kMillisecond);
 
 void BM_F111Derivative(benchmark::State& state) {
-  DerivativeOfCase(state, "/cases/f111_flywheel_modulated.json", 0.0);
+  DerivativeOfCase(state, "/cases/f111/modulated.json", 0.0);
 }
 BENCHMARK(BM_F111Derivative)->ArgName("native")->Arg(0)->Arg(1);
 
@@ -128,7 +128,7 @@ void RunStop(benchmark::State& state, const Case& c) {
 }
 
 void BM_F111Stop(benchmark::State& state) {
-  Case c = LoadCase(kRoot + "/cases/f111_flywheel_modulated.json");
+  Case c = LoadCase(kRoot + "/cases/f111/modulated.json");
   c.run.evaluation = state.range(0) == 1 ? "native" : "interpreted";
   RunStop(state, c);
 }
@@ -140,7 +140,7 @@ BENCHMARK(BM_F111Stop)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3)-
 // weights. The stick-slip of the brake piston makes the step count vary with any of these by
 // some 20 %, so each row's steps are reported beside its time.
 void BM_F111StopVariant(benchmark::State& state) {
-  Case c = LoadCase(kRoot + "/cases/f111_flywheel_modulated.json");
+  Case c = LoadCase(kRoot + "/cases/f111/modulated.json");
   c.run.evaluation = "native";
   c.run.rtol = static_cast<double>(state.range(0)) * 1e-8;
   c.run.atol = c.run.rtol / 10;

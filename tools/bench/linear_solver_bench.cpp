@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/spec/case.h"
+#include "engine/spec/loader.h"
 #include "engine/model/jacobian_pattern.h"
 #include "engine/model/linker.h"
 #include "engine/model/model.h"
@@ -42,7 +42,7 @@ struct Block {
 // I - gamma*J of the F-111 model at its initial state, as (row, column, value) on the
 // pattern read off the diagrams.
 Block F111NewtonMatrix() {
-  Case c = LoadCase(std::string(SKIDFLOW_SOURCE_DIR) + "/cases/f111_flywheel_modulated.json");
+  Case c = LoadCase(std::string(SKIDFLOW_SOURCE_DIR) + "/cases/f111/modulated.json");
   Model model = Link(c);
   const JacobianPattern pattern = FindJacobianPattern(model);
   const int n = model.num_states();
