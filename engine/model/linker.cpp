@@ -237,6 +237,11 @@ class Linker {
             scope->Override(o.name.substr(dot + 1), o, diagnostics_);
             return;
           }
+        for (auto& scope : scopes_)
+          if (scope->instance().rfind(instance + ".", 0) == 0) {
+            diagnostics_.Add(o.where, "composite instance '" + instance + "' has no parameter '" + o.name.substr(dot + 1) + "'");
+            return;
+          }
         diagnostics_.Add(o.where, "no module instance '" + instance + "' for parameter '" + o.name + "'");
         return;
       }

@@ -146,10 +146,12 @@ Case ParseCase(const Json& json, const std::string& path, Diagnostics& d) {
     }
   }
   if (const Json* trim = top.Get("trim")) {
+    std::set<std::string> stage_names;
     auto stage = [&](const Json& stage_json, const Location& where) {
       ObjectReader r(stage_json, where, d);
       r.AllowOnly({"stage", "vary", "zero", "guess"});  // "stage": a name, for cases that extend this one
-      r.OptionalString("stage");
+      std::string name = r.OptionalString("stage");
+      if (!name.empty() && !stage_names.insert(name).second) r.Problem("stage", "trim stage name '" + name + "' is used twice");
       RunSettings::TrimStage st;
       if (const Json* guess = r.Get("guess")) {
         if (!guess->is_object()) r.Problem("guess", "expected an object of STATE: \"expression of signals\"");

@@ -54,7 +54,6 @@ struct ModuleInstance {
 struct ParameterAlias {
   std::string name;
   std::vector<std::string> targets;
-  Location where;
   std::string unit_text;  // the composite's declared unit: a plain number given for it is in this unit
 };
 

@@ -134,7 +134,7 @@ class Loader {
     std::map<std::string, ParameterAlias> passed;
     for (const ParameterDecl& p : header.parameters) {
       values[p.name] = ValueOverride{p.name, WithUnit(p.value, p.unit), p.where};
-      passed[p.name] = ParameterAlias{Join(m.name, p.name), {}, p.where, p.unit.text};
+      passed[p.name] = ParameterAlias{Join(m.name, p.name), {}, p.unit.text};
     }
     for (const ValueOverride& o : m.parameters) {
       const ParameterDecl* p = header.FindParameter(o.name);

@@ -113,6 +113,8 @@ TEST_CASE("a composite's parameter is passed down and set from the case or the c
   options.overrides = {ParseSetArgument("a.KW=1 lbf*ft*s")};  // 12 lbf*in*s
   Model set = Link(c, options);
   CHECK_THAT(FinalValue(Simulation(set, c.run, c.record).Run(), "WA"), WithinRel(8.0 / 12, 1e-8));
+  options.overrides = {ParseSetArgument("a.KQ=1")};
+  CHECK_THROWS_WITH(Link(c, options), Contains("--set a.KQ=1: composite instance 'a' has no parameter 'KQ'"));
 }
 
 TEST_CASE("bad composites are reported with file and pointer", "[composite][bad-input]") {

@@ -100,6 +100,15 @@ TEST_CASE("problems are reported where their text is: the derived file or the ba
   CHECK_THAT(message, Contains(folder + "/bad.json: /run/solvr: unknown key 'solvr'"));
   CHECK_THAT(message, Contains(folder + "/bad.json: /modules/0/instance: the base has no \"modules\" element 'ghost' to remove"));
   CHECK_THAT(message, Contains(folder + "/bad.json: /modules/1: in a case that extends another, each element of \"modules\" needs its \"instance\""));
+  WriteFile(folder, "staged.json", R"({"extends": "base.json", "name": "staged",
+    "trim": [{"stage": "w", "vary": ["WL"], "zero": ["WL"]}]})");
+  std::string twice = WriteFile(folder, "twice.json", R"({"extends": "staged.json", "name": "twice",
+    "trim": [{"stage": "v", "vary": ["WL"], "zero": ["WL"]}, {"stage": "v", "vary": ["WR"], "zero": ["WR"]}]})");
+  CHECK_THAT(CaseErrorOf(twice), Contains(folder + "/twice.json: /trim/1/stage: \"trim\" names 'v' twice"));
+  std::string plain = WriteFile(folder, "plain.json", R"({"name": "plain", "title": "t",
+    "modules": [{"instance": "left", "diagram": "wheel.json"}], "run": {"t_end": 1},
+    "trim": [{"stage": "w", "vary": ["W"], "zero": ["W"]}, {"stage": "w", "vary": ["W"], "zero": ["W"]}]})");
+  CHECK_THAT(CaseErrorOf(plain), Contains(folder + "/plain.json: /trim/1/stage: trim stage name 'w' is used twice"));
   // A problem in the base's own text is reported in the base, at the base's pointer: here
   // the left wheel's K, given a unit of another dimension in the base.
   std::string folder2 = BaseFolder();
