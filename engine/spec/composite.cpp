@@ -3,7 +3,8 @@
 namespace skidflow {
 
 bool IsCompositeJson(const Json& json) {
-  return json.is_object() && json.contains("modules") && !json.contains("blocks") && !json.contains("run");
+  return json.is_object() && json.contains("modules") && !json.contains("blocks") && !json.contains("run") &&
+         !json.contains("extends");
 }
 
 Composite ParseComposite(const Json& json, const std::string& path, Diagnostics& d) {

@@ -36,7 +36,8 @@ struct Composite {
   std::vector<ModuleInstance> parts;
 };
 
-// True if the JSON looks like a composite (has "modules" and no "blocks"; a case has "run").
+// True if the JSON looks like a composite: "modules" and no "blocks" (a diagram's), no "run"
+// or "extends" (a case has one of them).
 bool IsCompositeJson(const Json& json);
 // Reads a composite's shape (keys, types, units, names); problems are added to `diagnostics`.
 Composite ParseComposite(const Json& json, const std::string& path, Diagnostics& diagnostics);

@@ -128,6 +128,18 @@ TEST_CASE("diagram_dot draws a case in the flow-diagram style", "[cli]") {
   CHECK_THAT(d.out, Contains("\"in::F\""));
 }
 
+TEST_CASE("diagram_dot draws a case that extends another, and a composite alone", "[cli][composite]") {
+  CommandResult derived = RunCommand(kDot + " " + SourcePath("cases/f111/on_off_mechanical.json"));
+  REQUIRE(derived.status == 0);
+  CHECK_THAT(derived.out, Contains("on-off mechanical antiskid"));  // the derived case's title
+  std::string composite = WriteTemp("channel.json", R"({"name": "channel", "title": "t", "source": "test",
+    "modules": [{"instance": "line", "diagram": ")" + SourcePath("diagrams/hydraulics/line_option_c.json") + R"("},
+                {"instance": "brake", "diagram": ")" + SourcePath("diagrams/brake.json") + R"("}]})");
+  CommandResult alone = RunCommand(kDot + " " + composite);
+  REQUIRE(alone.status == 0);
+  CHECK_THAT(alone.out, Contains("subgraph cluster_1") && Contains("label=\"line: ") && Contains("label=\"brake: "));
+}
+
 TEST_CASE("diagram_dot renders SVG when graphviz is installed", "[cli]") {
   if (RunCommand("command -v dot").status != 0) {
     WARN("graphviz's dot is not installed; SVG rendering not tested");
