@@ -48,6 +48,7 @@ TEST_CASE("a derived case merges into its base: objects key by key, modules by i
   CHECK(c.title == "two wheels");
   REQUIRE(c.modules.size() == 3);
   CHECK(c.modules[0].name == "torque");  // the base's order, not the derived file's
+  CHECK(c.modules[1].diagram == c.modules[2].diagram);  // wheel.json read once, for both wheels
   RunResult r = RunFile(derived);
   CHECK_THAT(FinalValue(r, "WL"), WithinRel(32.0 / 4, 1e-8));
   CHECK_THAT(FinalValue(r, "WR"), WithinRel(32.0 / 16, 1e-8));
