@@ -8,7 +8,8 @@
 #include "engine/model/linker.h"
 #include "engine/report/dot_export.h"
 #include "engine/report/output_files.h"
-#include "engine/spec/case.h"
+#include "engine/spec/composite.h"
+#include "engine/spec/loader.h"
 #include "engine/spec/diagram.h"
 
 using namespace skidflow;
@@ -95,13 +96,13 @@ int main(int argc, char** argv) {
   }
   try {
     Json json = LoadJsonFile(path);
-    const bool is_diagram = IsDiagramJson(json);
-    Case c = is_diagram ? SingleDiagramCase(path) : ParseCase(json, path);
+    const bool alone = IsDiagramJson(json) || IsCompositeJson(json);  // else a case
+    Case c = alone ? SingleDiagramCase(path) : LoadCase(path);
     LinkOptions options;
-    options.open_inputs = is_diagram;
+    options.open_inputs = alone;
     Model model = Link(c, options);
-    std::string title = is_diagram ? path : c.title;
-    if (view.empty()) view = is_diagram ? "equations" : "modules";
+    std::string title = alone ? path : c.title;
+    if (view.empty()) view = alone ? "equations" : "modules";
     std::string dot = view == "modules" ? ModulesToDot(model, title) : ModelToDot(model, title);
     if (out_path.empty()) std::cout << dot;
     else if (format->dot_flag == nullptr) WriteFileAtomically(out_path, dot);

@@ -12,6 +12,7 @@
 #include "engine/run/modal_analysis.h"
 #include "engine/run/simulation.h"
 #include "engine/spec/case.h"
+#include "engine/spec/loader.h"
 
 using namespace skidflow;
 

@@ -1,8 +1,11 @@
-# skidflow_spec: the input files: diagrams, cases, metric specs.
+# skidflow_spec: the input files: diagrams, cases, metric specs, composites; the loader reads them all.
 skidflow_layer(skidflow_spec
   SOURCES
     diagram.cpp
     metric_spec.cpp
     case.cpp
     run_options.cpp
+    case_inheritance.cpp
+    composite.cpp
+    loader.cpp
   DEPENDS skidflow_expr skidflow_solvers)

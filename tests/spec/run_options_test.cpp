@@ -15,7 +15,10 @@ namespace {
 Case CaseWith(const std::string& run, const std::string& record = "") {
   std::string text = R"({"name": "x", "title": "t", "modules": [{"instance": "a", "diagram": "d.json"}], "run": {)" +
                      run + "}" + (record.empty() ? "" : R"(, "record": {)" + record + "}") + "}";
-  return ParseCase(ParseJsonText(text, "case.json"), "case.json");
+  Diagnostics d;
+  Case c = ParseCase(ParseJsonText(text, "case.json"), "case.json", d);
+  d.ThrowIfAny();
+  return c;
 }
 
 std::string CaseErrorOf(const std::string& run, const std::string& record = "") {

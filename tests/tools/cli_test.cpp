@@ -167,7 +167,7 @@ TEST_CASE("diagram_run: a run that does not meet its stop condition reports no s
   // The F-111 modulated stop cut at 3 s (it needs about 15 s): the distance is said as
   // travelled, the stop's metrics (stop_only) are withheld, the summary says "stopped": false.
   std::string summary = WriteTemp("no_stop.json", "");
-  const std::string c = SourcePath("cases/f111_flywheel_modulated.json") + " --t-end 3 --interval 0.01";
+  const std::string c = SourcePath("cases/f111/modulated.json") + " --t-end 3 --interval 0.01";
   CommandResult r = RunCommand(kRun + " " + c + " --summary " + summary);
   CHECK(r.status == 3);
   CHECK_THAT(r.out, Contains("did not stop: "));
@@ -188,7 +188,7 @@ TEST_CASE("diagram_run --check-tolerance reruns at a tenth of the tolerance and 
   // modulated stop is brake-limited and never releases, with no stick mode in the brake left
   // to bifurcate on, so it must pass; its summary says so and gives one distance.
   std::string summary = WriteTemp("tolerance.json", "");
-  CommandResult r = RunCommand(kRun + " " + SourcePath("cases/f111_flywheel_modulated.json") +
+  CommandResult r = RunCommand(kRun + " " + SourcePath("cases/f111/modulated.json") +
                                " --check-tolerance --interval 0.01 --summary " + summary);
   REQUIRE(r.status == 0);
   CHECK_THAT(r.out, Contains("tolerance check at rtol 5e-07 and 5e-08: the stop's metrics move by less than 0.1 %"));
@@ -219,7 +219,7 @@ TEST_CASE("the README's main job runs and plot_strip_chart.py draws its strip ch
   // says how far it got instead of a stopping distance (--allow-no-stop: exit 0).
   std::string csv = WriteTemp("f111.csv", ""), summary = WriteTemp("f111.json", "");
   std::string png = WriteTemp("f111.png", ""), svg = WriteTemp("f111.svg", "");
-  CommandResult run = RunCommand(kRun + " " + SourcePath("cases/f111_flywheel_modulated.json") + " --t-end 2 --allow-no-stop --out " + csv +
+  CommandResult run = RunCommand(kRun + " " + SourcePath("cases/f111/modulated.json") + " --t-end 2 --allow-no-stop --out " + csv +
                                  " --summary " + summary);
   REQUIRE(run.status == 0);
   CHECK_THAT(run.out, Contains("did not stop: ") && Contains("antiskid efficiency") && Contains("energy balance residual"));

@@ -38,14 +38,14 @@ TEST_CASE("diagram_dot draws a case's equations in the flow-diagram style on req
 TEST_CASE("diagram_dot draws a case as its modules by default, one box per instance", "[cli][dot]") {
   // The F-111 flywheel total system (the report's Figure 64): its instances, and the brake
   // pressure PB going from the hydraulics to the brake, with its unit.
-  CommandResult r = RunCommand(kDot + " " + SourcePath("cases/f111_flywheel_modulated.json"));
+  CommandResult r = RunCommand(kDot + " " + SourcePath("cases/f111/modulated.json"));
   REQUIRE(r.status == 0);
   CHECK_THAT(r.out, StartsWith("digraph skidflow_modules {"));
   CHECK_THAT(r.out, !Contains("subgraph cluster") && !Contains("shape=triangle"));
   CHECK_THAT(r.out, Contains("label=\"brake\\n") && Contains("label=\"ctl\\n") &&
                         Contains("label=\"PB [psi]\""));
   // Far smaller than the equation view, which draws every block.
-  CommandResult equations = RunCommand(kDot + " " + SourcePath("cases/f111_flywheel_modulated.json") + " --view equations");
+  CommandResult equations = RunCommand(kDot + " " + SourcePath("cases/f111/modulated.json") + " --view equations");
   REQUIRE(equations.status == 0);
   CHECK(r.out.size() * 4 < equations.out.size());
 }
@@ -79,4 +79,16 @@ TEST_CASE("diagram_dot refuses an output format it does not know, and writes not
   CommandResult view = RunCommand(kDot + " " + kExample + " --view blocks");
   CHECK(view.status == 2);
   CHECK_THAT(view.err, Contains("--view"));
+}
+
+TEST_CASE("diagram_dot draws a case that extends another, and a composite alone", "[cli][composite]") {
+  CommandResult derived = RunCommand(kDot + " " + SourcePath("cases/f111/on_off_mechanical.json"));
+  REQUIRE(derived.status == 0);
+  CHECK_THAT(derived.out, Contains("on-off mechanical antiskid"));  // the derived case's title
+  std::string composite = WriteTemp("channel.json", R"({"name": "channel", "title": "t", "source": "test",
+    "modules": [{"instance": "line", "diagram": ")" + SourcePath("diagrams/hydraulics/line_option_c.json") + R"("},
+                {"instance": "brake", "diagram": ")" + SourcePath("diagrams/brake.json") + R"("}]})");
+  CommandResult alone = RunCommand(kDot + " " + composite);
+  REQUIRE(alone.status == 0);
+  CHECK_THAT(alone.out, Contains("subgraph cluster_1") && Contains("label=\"line: ") && Contains("label=\"brake: "));
 }

@@ -10,13 +10,14 @@
 #include "engine/run/modal_analysis.h"
 #include "engine/run/simulation.h"
 #include "engine/spec/case.h"
+#include "engine/spec/loader.h"
 
 using namespace skidflow;
 
 namespace {
 
 void BM_LinearizeF111(benchmark::State& state) {
-  Case c = LoadCase(std::string(SKIDFLOW_SOURCE_DIR) + "/cases/f111_flywheel_modulated.json");
+  Case c = LoadCase(std::string(SKIDFLOW_SOURCE_DIR) + "/cases/f111/modulated.json");
   Model model = Link(c);
   RunSettings run = c.run;
   run.t_end = 5.0;

@@ -18,14 +18,14 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 # (name, case file relative to the repository, extra arguments)
 CASES = [
-    ("f111_modulated", "cases/f111_flywheel_modulated.json", []),
-    ("f111_on_off_electrical", "cases/f111_flywheel_on_off_electrical.json", []),
-    ("f111_on_off_mechanical", "cases/f111_flywheel_on_off_mechanical.json", []),
-    ("f111_no_antiskid", "cases/f111_flywheel_no_antiskid.json", []),
-    ("f111_modulated_wet", "cases/f111_flywheel_modulated.json", ["--set", "runway.SURFACE=2"]),
-    ("f111_modulated_interpreted", "cases/f111_flywheel_modulated.json",
+    ("f111_modulated", "cases/f111/modulated.json", []),
+    ("f111_on_off_electrical", "cases/f111/on_off_electrical.json", []),
+    ("f111_on_off_mechanical", "cases/f111/on_off_mechanical.json", []),
+    ("f111_no_antiskid", "cases/f111/no_antiskid.json", []),
+    ("f111_modulated_wet", "cases/f111/modulated.json", ["--set", "runway.SURFACE=2"]),
+    ("f111_modulated_interpreted", "cases/f111/modulated.json",
      ["--evaluation", "interpreted"]),
-    ("f111_on_off_electrical_dopri5", "cases/f111_flywheel_on_off_electrical.json",
+    ("f111_on_off_electrical_dopri5", "cases/f111/on_off_electrical.json",
      ["--solver", "dopri5", "--t-end", "3"]),
     ("hydraulics_step", "cases/hydraulics_step.json", []),
     ("brake_bench", "cases/brake_bench.json", []),
@@ -35,25 +35,11 @@ CASES = [
 MACHINE_FIELDS = {"wall_time_s", "real_time_factor", "native_build_s", "evaluation"}
 
 
-def case_path(relative):
-    """The case's path now; a case moved by a refactor is found under its new name."""
-    moved = {
-        "cases/f111_flywheel_modulated.json": "cases/f111/modulated.json",
-        "cases/f111_flywheel_on_off_electrical.json": "cases/f111/on_off_electrical.json",
-        "cases/f111_flywheel_on_off_mechanical.json": "cases/f111/on_off_mechanical.json",
-        "cases/f111_flywheel_no_antiskid.json": "cases/f111/no_antiskid.json",
-    }
-    path = ROOT / relative
-    if not path.exists() and relative in moved:
-        path = ROOT / moved[relative]
-    return path
-
-
 def record(build, out):
     out.mkdir(parents=True, exist_ok=True)
     for name, relative, extra in CASES:
         # A run cut short by --t-end is a reference too, not a failure.
-        command = [str(build / "diagram_run"), str(case_path(relative)), *extra, "--allow-no-stop",
+        command = [str(build / "diagram_run"), str(ROOT / relative), *extra, "--allow-no-stop",
                    "--out", str(out / f"{name}.csv"), "--summary", str(out / f"{name}.json")]
         result = subprocess.run(command, capture_output=True, text=True)
         if result.returncode != 0:
