@@ -70,6 +70,12 @@ if(benchmark_FOUND)
   target_compile_definitions(bench_linear PRIVATE SKIDFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
+# libFuzzer targets (tests/fuzz, run by tools/fuzz.sh): off by default, they need clang.
+option(SKIDFLOW_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang; see the fuzz preset)" OFF)
+if(SKIDFLOW_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
+
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)

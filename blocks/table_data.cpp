@@ -21,6 +21,11 @@ bool ReadTableAxis(BlockBuilder& builder, const std::string& key, bool increasin
                                          " numbers");
     return false;
   }
+  if (values->size() > kMaxTablePoints) {
+    builder.Problem(key + "/values", "the axis has " + std::to_string(values->size()) +
+                                         " values; at most " + std::to_string(kMaxTablePoints) + " are allowed");
+    return false;
+  }
   axis->values.clear();
   for (std::size_t i = 0; i < values->size(); ++i) {
     const Json& v = (*values)[i];
@@ -39,11 +44,13 @@ bool ReadTableAxis(BlockBuilder& builder, const std::string& key, bool increasin
 }
 
 bool ReadTableEnds(BlockBuilder& builder, TableEnds* ends) {
+  const Json* value = builder.reader().Get("ends");
   std::string text = builder.reader().RequireString("ends");
   if (text == "clamp") *ends = TableEnds::kClamp;
   else if (text == "extrapolate") *ends = TableEnds::kExtrapolate;
   else {
-    if (!text.empty()) builder.Problem("ends", "expected \"clamp\" or \"extrapolate\", got \"" + text + "\"");
+    if (value != nullptr && value->is_string())  // else RequireString has said what is wrong
+      builder.Problem("ends", "expected \"clamp\" or \"extrapolate\", got \"" + text + "\"");
     return false;
   }
   return true;

@@ -14,6 +14,9 @@ struct TableAxis {
   std::vector<double> values;  // internal units
 };
 
+// The most breakpoints an axis may have (the repository's longest has 17).
+inline constexpr std::size_t kMaxTablePoints = 100000;
+
 // Reads the axis at `key`. With `increasing`, the values must rise strictly (breakpoints).
 // `min_size` is the fewest values allowed.
 bool ReadTableAxis(BlockBuilder& builder, const std::string& key, bool increasing,

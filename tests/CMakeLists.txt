@@ -14,6 +14,7 @@ add_executable(skidflow_tests
   model/scheduler_test.cpp
   solvers/solver_test.cpp
   spec/bad_input_test.cpp
+  spec/hostile_input_test.cpp
   spec/case_test.cpp
   diagrams/repository_test.cpp
   run/trim_metrics_test.cpp
@@ -33,6 +34,7 @@ add_executable(skidflow_tests
   blocks/nonlinear_test.cpp
   blocks/switching_test.cpp
   tools/cli_test.cpp
+  tools/hostile_cli_test.cpp
   tools/twin_test.cpp
 )
 target_link_libraries(skidflow_tests PRIVATE skidflow_test_main skidflow_twin)

@@ -1,16 +1,42 @@
 // diagram_run: runs a case and writes what it recorded.
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
+#include <mutex>
+#include <thread>
 
 #include "engine/spec/case.h"
 #include "engine/model/linker.h"
 #include "engine/report/output_files.h"
+#include "engine/run/run_limits.h"
 #include "engine/run/simulation.h"
 #include "engine/solvers/registry.h"
 #include "engine/report/summary.h"
 
 using namespace skidflow;
+
+namespace {
+
+// Hardening (issue 23): --max-wall. A watchdog thread ends the process with an error once the
+// time is up, unless the run is already writing its outputs (it holds g_finishing), so that
+// no output is ever left half-written: they are written only after the run.
+std::mutex g_finishing;
+
+void StartWallClockLimit(double seconds) {
+  std::thread([seconds] {
+    std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+    std::lock_guard<std::mutex> finishing(g_finishing);
+    std::fprintf(stderr, "diagram_run: --max-wall %s: the run took longer than %s s of wall-clock "
+                 "time and was stopped; no output was written\n",
+                 FormatNumber(seconds).c_str(), FormatNumber(seconds).c_str());
+    std::fflush(stderr);
+    std::_Exit(1);
+  }).detach();
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -43,12 +69,35 @@ int main(int argc, char** argv) {
                  "so far) or current (its magnitude now)");
   app.add_option("--max-step", max_step, "override the largest step, s (0: unlimited)");
   app.add_option("--interval", interval, "override the recording interval, s (0: every step)");
+  // Hardening (issue 23): limits on a run's wall-clock time and recording size.
+  double max_wall = 0.0, max_recorded_values = kMaxRecordedValues;
+  app.add_option("--max-wall", max_wall,
+                 "stop the run with an error (and no output) after this many seconds of wall-clock time");
+  app.add_option("--max-recorded-values", max_recorded_values,
+                 "refuse a run whose recording would hold more values (rows times columns) than this")
+      ->capture_default_str();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   try {
+    // Hardening (issue 23): the outputs are checked before the run and written together after it.
+    if (app.count("--out") > 0 && out_path.empty())
+      throw InputError({Problem{Location{"--out \"\"", "", "", ""}, "the path is empty"}});
+    if (app.count("--summary") > 0 && summary_path.empty())
+      throw InputError({Problem{Location{"--summary \"\"", "", "", ""}, "the path is empty"}});
+    std::vector<std::pair<std::string, std::string>> outputs;
+    if (!out_path.empty()) outputs.emplace_back("--out", out_path);
+    if (!summary_path.empty()) outputs.emplace_back("--summary", summary_path);
+    CheckOutputPaths(outputs, {case_path});
+    if (!(max_wall >= 0.0))
+      throw InputError({Problem{Location{"--max-wall " + FormatNumber(max_wall), "", "", ""},
+                                "expected a positive number of seconds"}});
+    if (!(max_recorded_values > 0.0))
+      throw InputError({Problem{Location{"--max-recorded-values " + FormatNumber(max_recorded_values), "", "", ""},
+                                "expected a positive number"}});
+    if (max_wall > 0.0) StartWallClockLimit(max_wall);
     Case c = LoadCase(case_path);
     if (!solver.empty()) {
       if (solver != "rk4" && solver != "dopri5" && solver != "cvode")
@@ -90,10 +139,17 @@ int main(int argc, char** argv) {
     std::string unchecked = UncheckedBlocksText(model);
     if (!unchecked.empty()) std::cout << unchecked;
     Simulation simulation(model, c.run, c.record, c.metrics);
+    if (std::string problem = RecordingSizeProblem(c.run, c.record, simulation.recorded_columns(),
+                                                   max_recorded_values);
+        !problem.empty())
+      throw InputError({Problem{c.record.where, problem}});
     RunResult result = simulation.Run();
     Json summary = RunSummaryJson(model, c, result);
-    if (!out_path.empty()) WriteFileAtomically(out_path, RecordingToCsv(result.recording));
-    if (!summary_path.empty()) WriteFileAtomically(summary_path, summary.dump(2) + "\n");
+    g_finishing.lock();  // held until the process exits: the wall-clock limit no longer fires
+    OutputFiles files;
+    if (!out_path.empty()) files.Add(out_path, RecordingToCsv(result.recording));
+    if (!summary_path.empty()) files.Add(summary_path, summary.dump(2) + "\n");
+    files.Commit();
     std::cout << RunSummaryText(summary);
     if (!out_path.empty()) std::cout << "  recorded " << result.recording.rows.size() << " rows to " << out_path << "\n";
     return 0;

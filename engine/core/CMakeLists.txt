@@ -4,4 +4,5 @@ skidflow_layer(skidflow_core
     error.cpp
     units.cpp
     json_file.cpp
+    file_access.cpp
   DEPENDS nlohmann_json::nlohmann_json)

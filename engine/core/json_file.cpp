@@ -1,9 +1,12 @@
 #include "engine/core/json_file.h"
 
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
+
+#include "engine/core/file_access.h"
 
 namespace skidflow {
 
@@ -43,6 +46,45 @@ void Advance(std::vector<Frame>& frames) {
   if (!frames.empty() && !frames.back().is_object) ++frames.back().index;
 }
 
+bool IsNumberChar(char c) {
+  return std::isdigit(static_cast<unsigned char>(c)) || c == '-' || c == '+' || c == '.' || c == 'e' ||
+         c == 'E';
+}
+
+// Scans the text before nlohmann parses it, for what its parser reports without a place or
+// does not survive: nesting too deep for the recursive copies, and numbers that overflow a
+// double. Strings are skipped; anything else malformed is left to the parser.
+void CheckLimits(const std::string& text, const std::string& name) {
+  Diagnostics d;
+  int depth = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    char c = text[i];
+    if (c == '"') {
+      for (++i; i < text.size() && text[i] != '"'; ++i)
+        if (text[i] == '\\') ++i;
+    } else if (c == '{' || c == '[') {
+      if (++depth > kMaxJsonDepth) {
+        d.Add(Location{name, LineColumn(text, i + 1), "", ""},
+              "objects and arrays nest deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+        break;
+      }
+    } else if (c == '}' || c == ']') {
+      --depth;
+    } else if (c == '-' || std::isdigit(static_cast<unsigned char>(c))) {
+      std::size_t end = i;
+      while (end < text.size() && IsNumberChar(text[end])) ++end;
+      std::string token = text.substr(i, end - i);
+      char* stop = nullptr;
+      double value = std::strtod(token.c_str(), &stop);
+      if (stop != token.c_str() && !std::isfinite(value))
+        d.Add(Location{name, LineColumn(text, i + 1), "", ""},
+              "the number " + token + " is beyond the range of a double (about 1.8e308)");
+      i = end - 1;
+    }
+  }
+  d.ThrowIfAny();
+}
+
 }  // namespace
 
 std::string PathRelativeTo(const std::string& file, const std::string& path) {
@@ -66,6 +108,7 @@ std::string PointerTo(const std::string& pointer, std::size_t index) {
 }
 
 Json ParseJsonText(const std::string& text, const std::string& name) {
+  CheckLimits(text, name);
   std::vector<Frame> frames;
   std::vector<std::string> duplicates;
   auto callback = [&](int /*depth*/, Json::parse_event_t event, Json& parsed) {
@@ -101,6 +144,8 @@ Json ParseJsonText(const std::string& text, const std::string& name) {
     if (colon != std::string::npos) detail = detail.substr(colon + 2);
     throw InputError({Problem{Location{name, LineColumn(text, e.byte), "", ""},
                               "JSON syntax error: " + detail}});
+  } catch (const Json::exception& e) {  // none known past CheckLimits; never let one escape unnamed
+    throw InputError({Problem{Location{name, "", "", ""}, std::string("JSON error: ") + e.what()}});
   }
   if (!duplicates.empty()) {
     Diagnostics d;
@@ -111,13 +156,7 @@ Json ParseJsonText(const std::string& text, const std::string& name) {
   return result;
 }
 
-Json LoadJsonFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({Problem{Location{path, "", "", ""}, "cannot open the file"}});
-  std::ostringstream content;
-  content << in.rdbuf();
-  return ParseJsonText(content.str(), path);
-}
+Json LoadJsonFile(const std::string& path) { return ParseJsonText(ReadInputFile(path), path); }
 
 ObjectReader::ObjectReader(const Json& object, Location where, Diagnostics& diagnostics)
     : object_(object), where_(std::move(where)), diagnostics_(diagnostics) {
@@ -164,6 +203,13 @@ std::string ObjectReader::RequireString(const std::string& key) {
     return "";
   }
   return value->get<std::string>();
+}
+
+std::string ObjectReader::RequireNonEmptyString(const std::string& key) {
+  const Json* value = Get(key);
+  std::string text = RequireString(key);
+  if (value != nullptr && value->is_string() && text.empty()) Problem(key, "expected a non-empty string");
+  return text;
 }
 
 std::string ObjectReader::OptionalString(const std::string& key, const std::string& fallback) {

@@ -12,9 +12,15 @@ namespace skidflow {
 
 using Json = nlohmann::ordered_json;
 
+// The deepest nesting of objects and arrays read: a repository file nests at most 6 deep, and
+// nlohmann's copies and comparisons recurse once per level.
+inline constexpr int kMaxJsonDepth = 64;
+
 // Reads and parses `path`. Throws InputError naming the file and, for a syntax error, the
 // line and column; a key given twice in one object is an error too (nlohmann keeps only the
-// last one, which would silently drop the first).
+// last one, which would silently drop the first). Only a regular file is read, of at most
+// kMaxInputFileBytes (engine/core/file_access.h); nesting deeper than kMaxJsonDepth, and a
+// number beyond a double's range (1e999), are errors at their line and column.
 Json LoadJsonFile(const std::string& path);
 // The same for text already in memory; `name` stands for the file in messages.
 Json ParseJsonText(const std::string& text, const std::string& name);
@@ -39,6 +45,8 @@ class ObjectReader {
   // The value of a key that must be there; nullptr (and a problem) if missing.
   const Json* Require(const std::string& key);
   std::string RequireString(const std::string& key);
+  // The same, and an empty string is a problem too ("" for an id or a name is never meant).
+  std::string RequireNonEmptyString(const std::string& key);
   std::string OptionalString(const std::string& key, const std::string& fallback = "");
   double OptionalNumber(const std::string& key, double fallback);
   // Every key must be one of `allowed`; reports the others with the allowed list.

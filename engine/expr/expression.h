@@ -24,6 +24,14 @@
 
 namespace skidflow {
 
+// Limits on an expression, so that no input overflows the stack of the recursive parser and
+// tree walkers (the repository's longest expression has 423 characters and nests 5 deep):
+// its length; how deep parentheses, unary operators, powers, conditionals and function
+// arguments nest; and how deep its tree is (a sum of n terms is n deep).
+inline constexpr std::size_t kMaxExpressionLength = 10000;
+inline constexpr int kMaxExpressionNesting = 100;
+inline constexpr int kMaxExpressionTreeDepth = 1000;
+
 // A syntax error, with the 1-based character position in the expression.
 class ExpressionSyntaxError : public std::invalid_argument {
  public:

@@ -1,4 +1,5 @@
 // Parsing of expressions (expression.h); what is done with the tree is in expression_tree.cpp.
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
@@ -12,7 +13,8 @@ namespace skidflow {
 
 ExpressionSyntaxError::ExpressionSyntaxError(const std::string& text, std::size_t position,
                                              const std::string& why)
-    : std::invalid_argument("syntax error in '" + text + "' at position " +
+    : std::invalid_argument("syntax error in '" +
+                            (text.size() > 200 ? text.substr(0, 100) + "..." : text) + "' at position " +
                             std::to_string(position) + ": " + why),
       position_(position) {}
 
@@ -27,6 +29,22 @@ bool IsNameChar(char c) {
 
 class Parser {
  public:
+  // Counts one level of nesting while it lives; refuses past kMaxExpressionNesting.
+  class Nest {
+   public:
+    explicit Nest(Parser& p) : p_(p) {
+      if (++p_.nesting_ > kMaxExpressionNesting)
+        p_.Fail("the expression nests deeper than " + std::to_string(kMaxExpressionNesting) +
+                " levels (parentheses, unary operators, powers, conditionals, arguments)");
+    }
+    ~Nest() { --p_.nesting_; }
+    Nest(const Nest&) = delete;
+    Nest& operator=(const Nest&) = delete;
+
+   private:
+    Parser& p_;
+  };
+
   explicit Parser(const std::string& text) : text_(text) {}
 
   NodePtr Parse() {
@@ -38,6 +56,7 @@ class Parser {
 
  private:
   NodePtr Conditional() {
+    Nest nest(*this);
     NodePtr condition = Or();
     SkipSpace();
     if (!Accept("?")) return condition;
@@ -121,6 +140,7 @@ class Parser {
     else if (Accept("+")) op = "+";
     else if (Accept("!") || AcceptWord("not")) op = "!";
     if (op.empty()) return Power();
+    Nest nest(*this);
     NodePtr operand = Unary();
     if (op == "+") return operand;
     NodePtr node = MakeNode(ExprNode::Kind::kUnary, op, start);
@@ -133,6 +153,7 @@ class Parser {
     NodePtr base = Primary();
     SkipSpace();
     if (!Accept("^")) return base;
+    Nest nest(*this);
     NodePtr exponent = Unary();  // right-associative: a^b^c = a^(b^c); a^-1 allowed
     return Binary("^", std::move(base), std::move(exponent));
   }
@@ -275,7 +296,21 @@ class Parser {
 
   const std::string& text_;
   std::size_t pos_ = 0;
+  int nesting_ = 0;
 };
+
+// The depth of the tree, found without recursion (the walkers that follow recurse).
+int TreeDepth(const ExprNode& root) {
+  int deepest = 0;
+  std::vector<std::pair<const ExprNode*, int>> pending{{&root, 1}};
+  while (!pending.empty()) {
+    auto [node, depth] = pending.back();
+    pending.pop_back();
+    deepest = std::max(deepest, depth);
+    for (const auto& arg : node->args) pending.emplace_back(arg.get(), depth + 1);
+  }
+  return deepest;
+}
 
 }  // namespace
 
@@ -284,7 +319,18 @@ Expression::Expression(std::string text) : text_(std::move(text)) {
   for (char c : text_)
     if (!std::isspace(static_cast<unsigned char>(c))) blank = false;
   if (blank) throw ExpressionSyntaxError(text_, 1, "the expression is empty");
+  if (text_.size() > kMaxExpressionLength)
+    throw ExpressionSyntaxError(text_, 1,
+                                "the expression has " + std::to_string(text_.size()) +
+                                    " characters; at most " + std::to_string(kMaxExpressionLength) +
+                                    " are allowed");
   root_ = Parser(text_).Parse();
+  if (int depth = TreeDepth(*root_); depth > kMaxExpressionTreeDepth)
+    throw ExpressionSyntaxError(text_, 1,
+                                "the expression's tree is " + std::to_string(depth) +
+                                    " operations deep; at most " +
+                                    std::to_string(kMaxExpressionTreeDepth) +
+                                    " are allowed (a sum of n terms is n deep: split it into blocks)");
 }
 
 std::string Expression::Source(const ExprNode& node) const {

@@ -20,6 +20,17 @@ double ConvertOverride(const Json& value, const Unit& target, std::string* probl
   }
 }
 
+namespace {
+
+// Why a parameter's value (internal units) is outside its declared range, or "".
+std::string RangeProblem(const ParameterDecl& decl, double internal) {
+  if (decl.range.empty() || internal > 0.0 || (decl.range == "non-negative" && internal == 0.0)) return "";
+  return "the value " + FormatNumber(decl.unit.FromInternal(internal)) + " " + decl.unit.text + " must be " +
+         decl.range + " (its \"range\" in " + decl.where.file + " " + decl.where.pointer + ")";
+}
+
+}  // namespace
+
 InstanceScope::InstanceScope(const ModuleInstance& module, std::shared_ptr<const Diagram> diagram)
     : module_(module), diagram_(std::move(diagram)) {
   for (const auto& [local, global] : module_.bind) bind_[local] = global;
@@ -155,6 +166,9 @@ bool InstanceScope::Resolve(const std::string& name, std::vector<std::string>& c
   std::string problem;
   if (p.value.is_number() || p.value.is_object()) {
     p.internal = ConvertOverride(p.value, unit, &problem);
+  } else if (chain.size() >= kMaxParameterChain) {
+    problem = "is defined through a chain of more than " + std::to_string(kMaxParameterChain) +
+              " parameters, each by the next (" + chain.front() + " -> " + chain[1] + " -> ...)";
   } else {
     p.resolving = true;
     chain.push_back(name);
@@ -189,6 +203,7 @@ bool InstanceScope::Resolve(const std::string& name, std::vector<std::string>& c
     p.resolving = false;
   }
   if (problem.empty() && !std::isfinite(p.internal)) problem = "the value is not finite";
+  if (problem.empty()) problem = RangeProblem(*p.decl, p.internal);
   if (!problem.empty()) {
     if (!p.failed) {
       Location at = p.where;

@@ -16,6 +16,10 @@
 
 namespace skidflow {
 
+// The longest chain of parameters each defined by the next that is resolved: resolution
+// recurses along it, once per link.
+inline constexpr std::size_t kMaxParameterChain = 64;
+
 // Converts an override value (a number in `target`'s unit, or {"value", "unit"}) to internal
 // units; sets `problem` if the unit is bad or of another dimension.
 double ConvertOverride(const Json& value, const Unit& target, std::string* problem);

@@ -196,6 +196,7 @@ class Linker {
   Model Run() {
     LoadDiagrams();
     diagnostics_.ThrowIfAny();
+    CheckSize();
     for (std::size_t i = 0; i < case_.modules.size(); ++i)
       scopes_.push_back(std::make_unique<InstanceScope>(case_.modules[i], diagrams_[i]));
     for (auto& scope : scopes_) scope->BindInterface(diagnostics_);
@@ -216,6 +217,15 @@ class Linker {
   }
 
  private:
+  void CheckSize() const {
+    std::size_t blocks = 0;
+    for (const auto& diagram : diagrams_) blocks += diagram->blocks.size();
+    if (blocks > kMaxModelBlocks)
+      throw InputError({Problem{Location{case_.path, "", "", ""},
+                                "links " + std::to_string(blocks) + " blocks; at most " +
+                                    std::to_string(kMaxModelBlocks) + " are allowed"}});
+  }
+
   void LoadDiagrams() {
     std::map<std::string, std::shared_ptr<const Diagram>> cache;
     for (const ModuleInstance& m : case_.modules) {
@@ -224,7 +234,10 @@ class Linker {
         try {
           it = cache.emplace(m.diagram_path, std::make_shared<const Diagram>(LoadDiagram(m.diagram_path))).first;
         } catch (const InputError& e) {
-          for (const Problem& p : e.problems()) diagnostics_.Add(p.where, p.message);
+          Location named = m.where;
+          named.pointer += "/diagram";
+          for (const Problem& p : e.problems())  // a problem with the file as a whole: say who names it
+            diagnostics_.Add(p.where, p.message + (p.where.pointer.empty() ? " (named at " + named.Describe() + ")" : ""));
           diagrams_.push_back(nullptr);
           continue;
         }

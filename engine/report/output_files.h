@@ -4,6 +4,8 @@
 #pragma once
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "engine/run/simulation.h"
 
@@ -12,7 +14,30 @@ namespace skidflow {
 // "t [s],VF [in/s],..." then one row per recorded instant, 10 significant digits.
 std::string RecordingToCsv(const Recording& recording);
 
-// Throws std::runtime_error naming the file if it cannot be written.
+// Throws std::runtime_error naming the file, and why, if it cannot be written.
 void WriteFileAtomically(const std::string& path, const std::string& content);
+
+// The output files of one run, written together: each is written to a temporary name beside
+// it, and all are renamed into place only once every one is written; until Commit, and if
+// anything fails, no output is left (the destructor removes the temporaries).
+class OutputFiles {
+ public:
+  OutputFiles() = default;
+  OutputFiles(const OutputFiles&) = delete;
+  OutputFiles& operator=(const OutputFiles&) = delete;
+  ~OutputFiles();
+  // Writes `content` under the temporary name. Throws std::runtime_error naming `path`.
+  void Add(const std::string& path, const std::string& content);
+  void Commit();
+
+ private:
+  std::vector<std::pair<std::string, std::string>> written_;  // final path, temporary path
+};
+
+// Checks, before a run, that every output (option, path: "--out", "out/f111.csv") can be
+// written: a regular file or none yet in an existing folder, not one of the `inputs`, and not
+// another output's path. Throws InputError naming the option and the path of each problem.
+void CheckOutputPaths(const std::vector<std::pair<std::string, std::string>>& outputs,
+                      const std::vector<std::string>& inputs);
 
 }  // namespace skidflow

@@ -10,6 +10,7 @@ skidflow_layer(skidflow_run
     trim.cpp
     metrics.cpp
     native_evaluation.cpp
+    run_limits.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/native_kernels_text.cpp
   DEPENDS skidflow_model skidflow_solvers Eigen3::Eigen ${CMAKE_DL_LIBS})
 # The compiler that builds skidflow also compiles models for native evaluation.

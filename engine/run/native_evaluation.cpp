@@ -1,9 +1,11 @@
 #include "engine/run/native_evaluation.h"
 
 #include <dlfcn.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -74,6 +76,25 @@ int RunCompiler(const std::vector<std::string>& args, const fs::path& log) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+// Removes what a compilation killed midway left in the cache: files named
+// model-FINGERPRINT.PID.{cpp,so,log} whose process no longer exists (a live one may be another
+// run compiling in parallel).
+void RemoveLeftovers(const fs::path& dir) {
+  std::error_code ec;
+  for (const fs::directory_entry& entry : fs::directory_iterator(dir, ec)) {
+    const std::string file = entry.path().filename().string();
+    const std::string ext = entry.path().extension().string();
+    if (file.rfind("model-", 0) != 0 || (ext != ".cpp" && ext != ".so" && ext != ".log")) continue;
+    const std::string stem = entry.path().stem().string();  // model-FINGERPRINT[.PID]
+    const std::size_t dot = stem.find('.');
+    if (dot == std::string::npos) continue;  // a finished library or its source
+    const std::string pid_text = stem.substr(dot + 1);
+    if (pid_text.empty() || pid_text.size() > 9 || pid_text.find_first_not_of("0123456789") != std::string::npos) continue;
+    const pid_t pid = static_cast<pid_t>(std::stol(pid_text));
+    if (kill(pid, 0) != 0 && errno == ESRCH) fs::remove(entry.path(), ec);
+  }
+}
+
 std::string ReadText(const fs::path& path) {
   std::ifstream in(path);
   std::stringstream s;
@@ -126,6 +147,7 @@ std::shared_ptr<const NativeModel> NativeModel::Build(const Model& model) {
   const fs::path library = dir / (name + ".so");
   native->library_path_ = library.string();
   std::error_code ec;
+  RemoveLeftovers(dir);
   if (!fs::exists(library, ec)) {
     fs::create_directories(dir, ec);
     if (ec) throw std::runtime_error("native evaluation: cannot create the cache directory " +

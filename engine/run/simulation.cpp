@@ -9,6 +9,7 @@
 #include "engine/core/error.h"
 #include "engine/model/jacobian_pattern.h"
 #include "engine/run/native_evaluation.h"
+#include "engine/run/run_limits.h"
 #include "engine/run/trim.h"
 #include "engine/solvers/registry.h"
 
@@ -170,7 +171,11 @@ void Simulation::Interpolate(double t, double t0, double t1, double* out) const 
 RunResult Simulation::Run() {
   RunResult result;
   result.evaluation = "interpreted";
-  if (run_.evaluation == "native") {
+  if (run_.evaluation == "native" && model_.blocks().size() > kMaxNativeBlocks) {
+    result.evaluation = "interpreted (native evaluation compiles at most " +
+                        std::to_string(kMaxNativeBlocks) + " blocks; this model has " +
+                        std::to_string(model_.blocks().size()) + ")";
+  } else if (run_.evaluation == "native") {
     auto build_start = std::chrono::steady_clock::now();
     try {
       UseNativeEvaluation(model_);

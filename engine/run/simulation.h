@@ -45,6 +45,8 @@ class Simulation {
   Simulation(Model& model, const RunSettings& run, const RecordSettings& record,
              const std::vector<MetricSpec>& metrics = {});
   RunResult Run();
+  // The columns of the recording: the time and each recorded signal.
+  std::size_t recorded_columns() const { return record_slots_.size() + 1; }
 
  private:
   class System;

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "engine/solvers/registry.h"
+#include "engine/spec/diagram.h"
 
 namespace skidflow {
 
@@ -45,6 +46,10 @@ double PositiveNumber(ObjectReader& r, const std::string& key, double fallback, 
 }  // namespace
 
 Case ParseCase(const Json& json, const std::string& path) {
+  if (IsDiagramJson(json) && !json.contains("modules"))
+    throw InputError({Problem{Location{path, "", "", ""},
+                              "this is a diagram, not a case: a case lists the \"modules\" to link "
+                              "(a diagram can be one, with its path as the module's \"diagram\")"}});
   Diagnostics d;
   Case c;
   c.path = path;
@@ -64,9 +69,9 @@ Case ParseCase(const Json& json, const std::string& path) {
         ObjectReader r((*modules)[i], at, d);
         r.AllowOnly({"instance", "diagram", "bind", "parameters"});
         ModuleInstance m;
-        m.name = r.RequireString("instance");
+        m.name = r.RequireNonEmptyString("instance");
         m.where = at;
-        std::string diagram = r.RequireString("diagram");
+        std::string diagram = r.RequireNonEmptyString("diagram");
         if (!diagram.empty()) m.diagram_path = PathRelativeTo(path, diagram);
         if (!m.name.empty() && !names.insert(m.name).second)
           r.Problem("instance", "instance name '" + m.name + "' is used twice");

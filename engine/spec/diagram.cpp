@@ -82,6 +82,10 @@ void ReadSignals(const Json& list, const Location& where, Diagnostics& d,
 }  // namespace
 
 Diagram ParseDiagram(const Json& json, const std::string& path) {
+  if (json.is_object() && json.contains("modules") && !json.contains("blocks"))
+    throw InputError({Problem{Location{path, "", "", ""},
+                              "this is a case, not a diagram: a diagram has \"blocks\", a case "
+                              "\"modules\" (a case cannot be a module of another)"}});
   Diagnostics d;
   Diagram diagram;
   diagram.path = path;
@@ -105,7 +109,7 @@ Diagram ParseDiagram(const Json& json, const std::string& path) {
         Location at = top.At("parameters");
         at.pointer = PointerTo(at.pointer, it.key());
         ObjectReader r(it.value(), at, d);
-        r.AllowOnly({"value", "unit", "source", "description"});
+        r.AllowOnly({"value", "unit", "source", "description", "range"});
         ParameterDecl p;
         p.name = it.key();
         p.where = at;
@@ -118,6 +122,9 @@ Diagram ParseDiagram(const Json& json, const std::string& path) {
         std::optional<Unit> unit = ReadUnit(r, "unit", true);
         if (unit) p.unit = *unit;
         p.source = r.RequireString("source");
+        p.range = r.OptionalString("range");
+        if (r.Has("range") && p.range != "positive" && p.range != "non-negative")
+          r.Problem("range", "expected \"positive\" or \"non-negative\", got \"" + p.range + "\"");
         r.OptionalString("description");
         if (r.ok()) diagram.parameters.push_back(p);
       }
@@ -132,10 +139,10 @@ Diagram ParseDiagram(const Json& json, const std::string& path) {
       at.pointer = PointerTo(at.pointer, i);
       ObjectReader r((*blocks)[i], at, d);
       BlockDecl b;
-      b.id = r.RequireString("id");
+      b.id = r.RequireNonEmptyString("id");
       b.type = r.RequireString("type");
       b.eq = r.OptionalString("eq", b.id);
-      b.out = r.RequireString("out");
+      b.out = r.RequireNonEmptyString("out");
       at.block = b.id;
       at.eq = b.eq;
       ObjectReader rb((*blocks)[i], at, d);  // the same object, now naming the block

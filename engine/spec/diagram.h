@@ -4,7 +4,8 @@
 //     "notes": "..." or [...],
 //     "interface": { "inputs":  [ {"name": "PB", "unit": "psi", "description": "..."} ],
 //                    "outputs": [ {"name": "TBT", "unit": "lbf*in", "description": "..."} ] },
-//     "parameters": { "CB1": {"value": 6.2e5, "unit": "lbf/in", "source": "eq 1.14"} },
+//     "parameters": { "CB1": {"value": 6.2e5, "unit": "lbf/in", "source": "eq 1.14",
+//                             "range": "positive"} },
 //     "blocks": [ {"id": "1.9", "type": "function", "out": "TBT", "unit": "lbf*in",
 //                  "expr": "2*RBT*NR*FB*MUBS", "provenance": "reading", "reason": "..."} ] }
 //
@@ -33,6 +34,9 @@ struct ParameterDecl {
   Json value;  // a number in `unit`, or an expression (string) of other parameters
   Unit unit;
   std::string source;
+  // "positive" or "non-negative" where the physics demands it (a mass, a stiffness, an area,
+  // a time constant), checked at link whatever value a case gives; "" for any value.
+  std::string range;
   Location where;
 };
 

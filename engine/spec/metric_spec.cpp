@@ -17,7 +17,8 @@ std::vector<MetricSpec> ParseMetrics(const Json& value, const Location& where, c
     try {
       list = LoadJsonFile(path);
     } catch (const InputError& e) {
-      for (const Problem& p : e.problems()) d.Add(p.where, p.message);
+      for (const Problem& p : e.problems())
+        d.Add(p.where, p.message + (p.where.pointer.empty() ? " (named at " + where.Describe() + ")" : ""));
       return {};
     }
     at = Location{path, "", "", ""};

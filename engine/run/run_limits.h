@@ -1,0 +1,30 @@
+// Limits on what one run may cost, checked before it starts: the size of its recording, and
+// the model size above which native evaluation is not worth its compilation.
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+#include "engine/spec/case.h"
+
+namespace skidflow {
+
+// The most values (rows times columns) a recording may hold unless the user allows more:
+// 2e7 doubles are 160 MB in memory and about 300 MB of CSV. The F-111 stop records 1.7e5
+// (9,850 rows of 17 columns).
+inline constexpr double kMaxRecordedValues = 2e7;
+
+// Above this many blocks a model is evaluated interpreted even if native evaluation is asked
+// for: g++ -O2 took 321 s and 1.3 GB on a 100,000-block chain (issue 23); the F-111 system,
+// 139 blocks, compiles in 0.4 s.
+inline constexpr std::size_t kMaxNativeBlocks = 5000;
+
+// The rows a run records at most: one per interval, or, recording every step, one per step
+// where the step is fixed (rk4's dt) or bounded (max_step); -1 if there is no bound to tell.
+double EstimatedRecordedRows(const RunSettings& run, const RecordSettings& record);
+
+// Why recording `columns` signals (with the time) would exceed `max_values`, or "".
+std::string RecordingSizeProblem(const RunSettings& run, const RecordSettings& record,
+                                 std::size_t columns, double max_values);
+
+}  // namespace skidflow

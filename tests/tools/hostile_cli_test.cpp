@@ -1,0 +1,97 @@
+// Hostile command lines (issue 23): diagram_run refuses them with the argument and its value,
+// a non-zero exit, and no output left behind.
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "tests/test_support.h"
+
+using namespace skidflow::test;
+using Catch::Matchers::Contains;
+
+namespace fs = std::filesystem;
+
+namespace {
+const std::string kRun = SKIDFLOW_DIAGRAM_RUN;
+const std::string kExample = SourcePath("cases/examples/spring_mass_damper.json");
+
+std::string Text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A copy of the example case with its diagrams' paths made absolute, in a fresh folder.
+std::string CopyOfExample() {
+  std::string text = Text(kExample);
+  for (std::size_t at = text.find("../../"); at != std::string::npos; at = text.find("../../"))
+    text.replace(at, 6, SourcePath(""));
+  return WriteTemp("case.json", text);
+}
+}  // namespace
+
+TEST_CASE("diagram_run refuses a device or a FIFO as the case at once", "[cli][bad-input][hostile]") {
+  auto start = std::chrono::steady_clock::now();
+  CommandResult r = RunCommand(kRun + " /dev/zero");
+  CHECK(r.status == 1);
+  CHECK_THAT(r.err, Contains("/dev/zero: cannot open the file: not a regular file"));
+  // It hung before (issue 23); the bound here is loose for a loaded machine.
+  CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(10));
+}
+
+TEST_CASE("diagram_run never writes over its case, and gives each output its own file", "[cli][bad-input][hostile]") {
+  std::string case_path = CopyOfExample();
+  std::string before = Text(case_path);
+  CommandResult over = RunCommand(kRun + " " + case_path + " --out " + case_path);
+  CHECK(over.status == 1);
+  CHECK_THAT(over.err, Contains("--out " + case_path + ": is the input " + case_path));
+  CHECK(Text(case_path) == before);
+  std::string folder = fs::path(case_path).parent_path().string();
+  CommandResult same = RunCommand(kRun + " " + case_path + " --out " + folder + "/a --summary " + folder + "/a");
+  CHECK(same.status == 1);
+  CHECK_THAT(same.err, Contains("--summary " + folder + "/a: is also the path given to --out"));
+  CHECK_FALSE(fs::exists(folder + "/a"));
+  CommandResult device = RunCommand(kRun + " " + case_path + " --out /dev/null");
+  CHECK(device.status == 1);
+  CHECK_THAT(device.err, Contains("--out /dev/null: cannot write the file: it is a device"));
+  CHECK(fs::is_character_file("/dev/null"));
+  CommandResult empty = RunCommand(kRun + " " + case_path + " --out ''");
+  CHECK(empty.status == 1);
+  CHECK_THAT(empty.err, Contains("--out \"\": the path is empty"));
+}
+
+TEST_CASE("diagram_run leaves no output when one of them cannot be written", "[cli][bad-input][hostile]") {
+  std::string folder = fs::path(WriteTemp("x", "")).parent_path().string();
+  CommandResult r = RunCommand(kRun + " " + kExample + " --out " + folder + "/run.csv --summary " + folder +
+                               "/missing/run.json");
+  CHECK(r.status == 1);
+  CHECK_THAT(r.err, Contains("--summary " + folder + "/missing/run.json: cannot write the file: no such directory"));
+  CHECK_FALSE(fs::exists(folder + "/run.csv"));
+  CHECK_FALSE(fs::exists(folder + "/run.csv.partial"));
+}
+
+TEST_CASE("diagram_run --max-wall stops a run that takes too long", "[cli][bad-input][hostile]") {
+  std::string folder = fs::path(WriteTemp("x", "")).parent_path().string();
+  // rk4 at 1e-7 s over 100 s: 1e9 steps, hours of work.
+  auto start = std::chrono::steady_clock::now();
+  CommandResult r = RunCommand(kRun + " " + kExample + " --solver rk4 --dt 1e-7 --t-end 100 --max-wall 0.5 --out " +
+                               folder + "/long.csv");
+  CHECK(r.status == 1);
+  CHECK_THAT(r.err, Contains("--max-wall 0.5: the run took longer than 0.5 s of wall-clock time and was stopped"));
+  CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(10));
+  CHECK_FALSE(fs::exists(folder + "/long.csv"));
+  CommandResult bad = RunCommand(kRun + " " + kExample + " --max-wall -1");
+  CHECK(bad.status == 1);
+  CHECK_THAT(bad.err, Contains("--max-wall -1: expected a positive number of seconds"));
+}
+
+TEST_CASE("diagram_run refuses a recording larger than the bound, unless allowed", "[cli][bad-input][hostile]") {
+  // The example records 4 signals and the time every 0.0005 s for 0.05 s: 101 rows of 5.
+  CommandResult r = RunCommand(kRun + " " + kExample + " --max-recorded-values 500");
+  CHECK(r.status == 1);
+  CHECK_THAT(r.err, Contains("/record: the recording would hold about 505 values (101 rows of 5 columns"));
+  CHECK(RunCommand(kRun + " " + kExample + " --max-recorded-values 505").status == 0);
+}
