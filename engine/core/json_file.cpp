@@ -46,6 +46,65 @@ void Advance(std::vector<Frame>& frames) {
   if (!frames.empty() && !frames.back().is_object) ++frames.back().index;
 }
 
+// nlohmann's DOM builder, also noting each key given twice in one object by its JSON pointer.
+// (Not the parse callback: its builder scans the whole parent at each object's end, which is
+// quadratic in the length of an array of objects: 14 s for 100,000 blocks.) sax_parse calls
+// these by name, so they hide the base class's.
+class DuplicateKeySax : public nlohmann::detail::json_sax_dom_parser<Json> {
+  using Base = nlohmann::detail::json_sax_dom_parser<Json>;
+
+ public:
+  DuplicateKeySax(Json& result, const std::string& name) : Base(result, true), name_(name) {}
+  const std::vector<std::string>& duplicates() const { return duplicates_; }
+
+  bool null() { return Value() && Base::null(); }
+  bool boolean(bool v) { return Value() && Base::boolean(v); }
+  bool number_integer(Json::number_integer_t v) { return Value() && Base::number_integer(v); }
+  bool number_unsigned(Json::number_unsigned_t v) { return Value() && Base::number_unsigned(v); }
+  bool number_float(Json::number_float_t v, const Json::string_t& s) { return Value() && Base::number_float(v, s); }
+  bool string(Json::string_t& v) { return Value() && Base::string(v); }
+  bool binary(Json::binary_t& v) { return Value() && Base::binary(v); }
+  bool start_object(std::size_t n) {
+    frames_.push_back(Frame{true, {}, "", 0});
+    return Base::start_object(n);
+  }
+  bool start_array(std::size_t n) {
+    frames_.push_back(Frame{false, {}, "", 0});
+    return Base::start_array(n);
+  }
+  bool key(Json::string_t& k) {
+    Frame& f = frames_.back();
+    f.key = k;
+    if (f.keys.size() == kMaxJsonObjectKeys) {
+      throw InputError({Problem{Location{name_, PathOf(frames_), "", ""},
+                                "the object has more than " + std::to_string(kMaxJsonObjectKeys) + " keys"}});
+    }
+    if (!f.keys.insert(k).second) {
+      frames_.push_back(Frame{true, {}, "", 0});  // so PathOf includes the key itself
+      duplicates_.push_back(PathOf(frames_));
+      frames_.pop_back();
+    }
+    return Base::key(k);
+  }
+  bool end_object() { return End() && Base::end_object(); }
+  bool end_array() { return End() && Base::end_array(); }
+
+ private:
+  bool Value() {
+    Advance(frames_);
+    return true;
+  }
+  bool End() {
+    frames_.pop_back();
+    Advance(frames_);
+    return true;
+  }
+
+  const std::string& name_;
+  std::vector<Frame> frames_;
+  std::vector<std::string> duplicates_;
+};
+
 bool IsNumberChar(char c) {
   return std::isdigit(static_cast<unsigned char>(c)) || c == '-' || c == '+' || c == '.' || c == 'e' ||
          c == 'E';
@@ -109,35 +168,10 @@ std::string PointerTo(const std::string& pointer, std::size_t index) {
 
 Json ParseJsonText(const std::string& text, const std::string& name) {
   CheckLimits(text, name);
-  std::vector<Frame> frames;
-  std::vector<std::string> duplicates;
-  auto callback = [&](int /*depth*/, Json::parse_event_t event, Json& parsed) {
-    using E = Json::parse_event_t;
-    switch (event) {
-      case E::object_start: frames.push_back(Frame{true, {}, "", 0}); break;
-      case E::array_start: frames.push_back(Frame{false, {}, "", 0}); break;
-      case E::key: {
-        Frame& f = frames.back();
-        f.key = parsed.get<std::string>();
-        if (!f.keys.insert(f.key).second) {
-          frames.push_back(Frame{true, {}, "", 0});  // so PathOf includes the key itself
-          duplicates.push_back(PathOf(frames));
-          frames.pop_back();
-        }
-        break;
-      }
-      case E::object_end:
-      case E::array_end:
-        frames.pop_back();
-        Advance(frames);
-        break;
-      case E::value: Advance(frames); break;
-    }
-    return true;
-  };
   Json result;
+  DuplicateKeySax sax(result, name);
   try {
-    result = Json::parse(text, callback);
+    Json::sax_parse(text, &sax);
   } catch (const Json::parse_error& e) {
     std::string detail = e.what();
     std::size_t colon = detail.find(": ");
@@ -147,9 +181,9 @@ Json ParseJsonText(const std::string& text, const std::string& name) {
   } catch (const Json::exception& e) {  // none known past CheckLimits; never let one escape unnamed
     throw InputError({Problem{Location{name, "", "", ""}, std::string("JSON error: ") + e.what()}});
   }
-  if (!duplicates.empty()) {
+  if (!sax.duplicates().empty()) {
     Diagnostics d;
-    for (const std::string& path : duplicates)
+    for (const std::string& path : sax.duplicates())
       d.Add(Location{name, path, "", ""}, "key given twice; only one may be kept, so say it once");
     d.ThrowIfAny();
   }

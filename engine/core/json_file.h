@@ -15,12 +15,16 @@ using Json = nlohmann::ordered_json;
 // The deepest nesting of objects and arrays read: a repository file nests at most 6 deep, and
 // nlohmann's copies and comparisons recurse once per level.
 inline constexpr int kMaxJsonDepth = 64;
+// The most keys one object may have (the repository's most, a diagram's parameters, are 33):
+// nlohmann's ordered objects find a key by a linear search, so adding n keys costs n^2.
+inline constexpr std::size_t kMaxJsonObjectKeys = 10000;
 
 // Reads and parses `path`. Throws InputError naming the file and, for a syntax error, the
 // line and column; a key given twice in one object is an error too (nlohmann keeps only the
 // last one, which would silently drop the first). Only a regular file is read, of at most
 // kMaxInputFileBytes (engine/core/file_access.h); nesting deeper than kMaxJsonDepth, and a
-// number beyond a double's range (1e999), are errors at their line and column.
+// number beyond a double's range (1e999), are errors at their line and column, an object of
+// more than kMaxJsonObjectKeys keys at its pointer.
 Json LoadJsonFile(const std::string& path);
 // The same for text already in memory; `name` stands for the file in messages.
 Json ParseJsonText(const std::string& text, const std::string& name);

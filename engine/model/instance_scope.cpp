@@ -147,6 +147,7 @@ void InstanceScope::ApplyModuleOverrides(Diagnostics& diagnostics) {
 void InstanceScope::ResolveParameters(Diagnostics& diagnostics) {
   for (auto& [name, state] : parameters_) {
     std::vector<std::string> chain;
+    chain_too_long_ = false;
     Resolve(name, chain, diagnostics);
   }
 }
@@ -164,11 +165,13 @@ bool InstanceScope::Resolve(const std::string& name, std::vector<std::string>& c
   }
   const Unit& unit = p.decl->unit;
   std::string problem;
+  bool said_at_the_end = false;
   if (p.value.is_number() || p.value.is_object()) {
     p.internal = ConvertOverride(p.value, unit, &problem);
   } else if (chain.size() >= kMaxParameterChain) {
     problem = "is defined through a chain of more than " + std::to_string(kMaxParameterChain) +
               " parameters, each by the next (" + chain.front() + " -> " + chain[1] + " -> ...)";
+    chain_too_long_ = true;
   } else {
     p.resolving = true;
     chain.push_back(name);
@@ -193,6 +196,7 @@ bool InstanceScope::Resolve(const std::string& name, std::vector<std::string>& c
           p.internal = expr.ConstantValue();
       } else {
         problem = "depends on a parameter that could not be resolved";
+        said_at_the_end = chain_too_long_;  // one message for a long chain, not one per link
       }
     } catch (const ExpressionSyntaxError& e) {
       problem = e.what();
@@ -205,7 +209,7 @@ bool InstanceScope::Resolve(const std::string& name, std::vector<std::string>& c
   if (problem.empty() && !std::isfinite(p.internal)) problem = "the value is not finite";
   if (problem.empty()) problem = RangeProblem(*p.decl, p.internal);
   if (!problem.empty()) {
-    if (!p.failed) {
+    if (!p.failed && !said_at_the_end) {
       Location at = p.where;
       if (!p.overridden) at.pointer += "/value";
       diagnostics.Add(at, "parameter " + name + ": " + problem);

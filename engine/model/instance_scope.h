@@ -74,6 +74,7 @@ class InstanceScope {
   std::map<std::string, std::string> bind_;
   std::set<std::string> local_signals_;
   std::map<std::string, ParameterState> parameters_;
+  bool chain_too_long_ = false;  // the chain being resolved is too long: said once, at its end
 };
 
 }  // namespace skidflow

@@ -14,11 +14,6 @@
 
 namespace skidflow {
 
-// The most blocks a linked model may have (the repository's largest, the F-111 system, has
-// 139): the Jacobian pattern holds signals x states and states x states bits, 150 MB at
-// 20,000 blocks that all have a state.
-inline constexpr std::size_t kMaxModelBlocks = 20000;
-
 struct LinkOptions {
   // Interface inputs that nothing produces become external signals held at 0 (for drawing
   // a diagram alone and for testing one module's equations), instead of an error.

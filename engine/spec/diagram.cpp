@@ -132,7 +132,10 @@ Diagram ParseDiagram(const Json& json, const std::string& path) {
   }
   const Json* blocks = top.Require("blocks");
   if (blocks != nullptr && !blocks->is_array()) top.Problem("blocks", "expected an array of blocks");
-  if (blocks != nullptr && blocks->is_array()) {
+  if (blocks != nullptr && blocks->is_array() && blocks->size() > kMaxModelBlocks)
+    top.Problem("blocks", "the diagram has " + std::to_string(blocks->size()) + " blocks; at most " +
+                              std::to_string(kMaxModelBlocks) + " are allowed");
+  else if (blocks != nullptr && blocks->is_array()) {
     std::set<std::string> ids;
     for (std::size_t i = 0; i < blocks->size(); ++i) {
       Location at = top.At("blocks");

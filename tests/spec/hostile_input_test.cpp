@@ -3,7 +3,9 @@
 // the expected numbers: a test at the bound must pass, one past it must fail.
 #include <catch2/catch.hpp>
 #include <sys/stat.h>
+#include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -14,6 +16,7 @@
 #include "engine/expr/expression.h"
 #include "engine/model/instance_scope.h"
 #include "engine/report/output_files.h"
+#include "engine/run/native_evaluation.h"
 #include "engine/run/run_limits.h"
 #include "engine/spec/diagram.h"
 #include "tests/test_support.h"
@@ -111,10 +114,14 @@ TEST_CASE("a block's deep expression is refused at its pointer", "[bad-input][ho
 
 TEST_CASE("a chain of parameters each defined by the next is bounded", "[bad-input][hostile]") {
   CHECK(LinkErrorOf(ChainDiagram(kMaxParameterChain)).empty());
-  CHECK_THAT(LinkErrorOf(ChainDiagram(kMaxParameterChain + 1)),
-             Contains("/parameters/P64/value: parameter P64: is defined through a chain of more than 64 parameters"));
-  // 15,000 links overflowed the stack before (issue 23).
-  CHECK_THAT(LinkErrorOf(ChainDiagram(15000)), Contains("chain of more than 64 parameters"));
+  std::string message = LinkErrorOf(ChainDiagram(kMaxParameterChain + 1));
+  CHECK_THAT(message, Contains("/parameters/P64/value: parameter P64: is defined through a chain of more than 64 "
+                               "parameters, each by the next (P0 -> P1 -> ...)"));
+  CHECK_THAT(message, !Contains("depends on"));  // said once, not once per link
+  // 10,000 to 15,000 links overflowed the stack before (issue 23); past 10,000 parameters the
+  // object holding them is refused first.
+  CHECK_THAT(LinkErrorOf(ChainDiagram(9000)), Contains("chain of more than 64 parameters"));
+  CHECK_THAT(LinkErrorOf(ChainDiagram(15000)), Contains("/parameters: the object has more than 10000 keys"));
 }
 
 TEST_CASE("JSON nested past the limit is refused at its line and column", "[bad-input][hostile]") {
@@ -127,6 +134,22 @@ TEST_CASE("JSON nested past the limit is refused at its line and column", "[bad-
              Contains("nest deeper than 64 levels"));
   // Brackets inside strings are text.
   CHECK_NOTHROW(ParseJsonText("{\"a\": \"" + Repeat("[", 100) + "\\\"\"}", "s.json"));
+}
+
+TEST_CASE("a key given twice inside an array of objects is named by its pointer", "[bad-input][hostile]") {
+  CHECK_THAT(ErrorOf([] { ParseJsonText(R"([{"a": 1}, {"b": [1, {"a": 1, "a": 2}]}])", "k.json"); }),
+             Contains("k.json: /1/b/1/a: key given twice"));
+}
+
+TEST_CASE("an object with more keys than the limit is refused at its pointer", "[bad-input][hostile]") {
+  auto object = [](std::size_t n) {
+    std::string keys;
+    for (std::size_t i = 0; i < n; ++i) keys += (i ? ", \"k" : "\"k") + std::to_string(i) + "\": 0";
+    return "{\"parameters\": {" + keys + "}}";
+  };
+  CHECK_NOTHROW(ParseJsonText(object(kMaxJsonObjectKeys), "keys.json"));
+  CHECK_THAT(ErrorOf([&] { ParseJsonText(object(kMaxJsonObjectKeys + 1), "keys.json"); }),
+             Contains("keys.json: /parameters: the object has more than 10000 keys"));
 }
 
 TEST_CASE("a number beyond a double's range is reported with file, line and column", "[bad-input][hostile]") {
@@ -269,7 +292,14 @@ TEST_CASE("a model with more blocks than the limit is refused", "[bad-input][hos
                 R"(", "unit": "1", "expr": "A)" + std::to_string(i - 1) + R"("})";
     return DiagramJson(blocks);
   };
-  CHECK_THAT(LinkErrorOf(chain(kMaxModelBlocks + 1)), Contains(": links 20001 blocks; at most 20000 are allowed"));
+  CHECK_THAT(LinkErrorOf(chain(kMaxModelBlocks + 1)),
+             Contains(": /blocks: the diagram has 20001 blocks; at most 20000 are allowed"));
+  // Two instances of a diagram of 10,001 blocks: each diagram is within the limit, the model not.
+  std::string diagram = WriteTemp("d.json", chain(kMaxModelBlocks / 2 + 1));
+  std::string case_path = WriteTemp("c.json", R"({"name": "c", "title": "t", "run": {"t_end": 1}, "modules": [
+    {"instance": "a", "diagram": ")" + diagram + R"("}, {"instance": "b", "diagram": ")" + diagram + R"("}]})");
+  CHECK_THAT(ErrorOf([&] { Link(LoadCase(case_path)); }),
+             Contains(case_path + ": links 20002 blocks; at most 20000 are allowed"));
 }
 
 TEST_CASE("native evaluation of a model above the size limit falls back to interpreted, saying so", "[bad-input][hostile]") {
@@ -304,4 +334,31 @@ TEST_CASE("a recording larger than the bound is refused before the run", "[bad-i
   run.solver = "rk4";
   run.dt = 1e-3;
   CHECK(EstimatedRecordedRows(run, record) == Approx(100001.0));
+}
+
+TEST_CASE("native evaluation removes what a killed compilation left in its cache", "[bad-input][hostile][native]") {
+  // Files named model-FINGERPRINT.PID.* belong to a compilation in progress; PID 999999999 is
+  // above Linux's largest (2^22), so that process cannot exist, while this test's own is alive.
+  std::string cache = fs::path(WriteTemp("x", "")).parent_path().string() + "/cache";
+  fs::create_directories(cache);
+  const std::string dead = cache + "/model-0123456789abcdef.999999999";
+  const std::string alive = cache + "/model-0123456789abcdef." + std::to_string(getpid());
+  for (const char* ext : {".cpp", ".so", ".log"}) {
+    std::ofstream(dead + ext) << "left by a killed build";
+    std::ofstream(alive + ext) << "being compiled";
+  }
+  const char* before = std::getenv("SKIDFLOW_CACHE_DIR");
+  std::string saved = before ? before : "";
+  setenv("SKIDFLOW_CACHE_DIR", cache.c_str(), 1);
+  Model model = LinkDiagramText(R"({"name": "t", "title": "t", "source": "t", "blocks": [
+    {"id": "1", "type": "integrator", "out": "X", "unit": "1", "in": "A", "initial": 0},
+    {"id": "2", "type": "constant", "out": "A", "unit": "1/s", "value": 1}]})");
+  std::string problem = ErrorOf([&] { UseNativeEvaluation(model); });
+  if (before) setenv("SKIDFLOW_CACHE_DIR", saved.c_str(), 1);
+  else unsetenv("SKIDFLOW_CACHE_DIR");
+  REQUIRE(problem.empty());
+  for (const char* ext : {".cpp", ".so", ".log"}) {
+    CHECK_FALSE(fs::exists(dead + ext));
+    CHECK(fs::exists(alive + ext));
+  }
 }
