@@ -44,7 +44,7 @@ for t in "${targets[@]}"; do
   mkdir -p "build-fuzz/corpus/$t" "build-fuzz/findings/$t"
   log=build-fuzz/fuzz_$t.log
   # -timeout: an input taking 10 s is a hang, itself a finding; -rss_limit_mb likewise for memory.
-  if ! "build-fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+  if ! "build-fuzz/tests/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
         -artifact_prefix="build-fuzz/findings/$t/" "build-fuzz/corpus/$t" "$seed" >"$log" 2>&1; then
     status=1
     echo "fuzz_$t: FINDING, see $log and build-fuzz/findings/$t/"
