@@ -17,6 +17,7 @@ add_executable(skidflow_tests
   solvers/registry_test.cpp
   solvers/cvode_errors_test.cpp
   spec/bad_input_test.cpp
+  spec/hostile_input_test.cpp
   spec/case_test.cpp
   spec/run_options_test.cpp
   spec/loader_test.cpp
@@ -43,6 +44,7 @@ add_executable(skidflow_tests
   tools/cli_test.cpp
   tools/diagram_dot_test.cpp
   tools/diagram_linearize_test.cpp
+  tools/hostile_cli_test.cpp
   tools/twin_test.cpp
 )
 target_link_libraries(skidflow_tests PRIVATE skidflow_test_main skidflow_twin)

@@ -5,4 +5,5 @@ skidflow_layer(skidflow_core
     units.cpp
     json_file.cpp
     process.cpp
+    file_access.cpp
   DEPENDS nlohmann_json::nlohmann_json)

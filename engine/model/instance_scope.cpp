@@ -20,6 +20,17 @@ double ConvertOverride(const Json& value, const Unit& target, std::string* probl
   }
 }
 
+namespace {
+
+// Why a parameter's value (internal units) is outside its declared range, or "".
+std::string RangeProblem(const ParameterDecl& decl, double internal) {
+  if (decl.range.empty() || internal > 0.0 || (decl.range == "non-negative" && internal == 0.0)) return "";
+  return "the value " + FormatNumber(decl.unit.FromInternal(internal)) + " " + decl.unit.text + " must be " +
+         decl.range + " (its \"range\" in " + decl.where.file + " " + decl.where.pointer + ")";
+}
+
+}  // namespace
+
 InstanceScope::InstanceScope(const ModuleInstance& module, std::shared_ptr<const Diagram> diagram)
     : module_(module), diagram_(std::move(diagram)) {
   for (const Binding& b : module_.bind) bind_[b.local] = b.global;
@@ -131,6 +142,7 @@ void InstanceScope::ApplyModuleOverrides(Diagnostics& diagnostics) {
 void InstanceScope::ResolveParameters(Diagnostics& diagnostics) {
   for (auto& [name, state] : parameters_) {
     std::vector<std::string> chain;
+    chain_too_long_ = false;
     Resolve(name, chain, diagnostics);
   }
 }
@@ -148,8 +160,13 @@ bool InstanceScope::Resolve(const std::string& name, std::vector<std::string>& c
   }
   const Unit& unit = p.decl->unit;
   std::string problem;
+  bool said_at_the_end = false;
   if (p.value.is_number() || p.value.is_object()) {
     p.internal = ConvertOverride(p.value, unit, &problem);
+  } else if (chain.size() >= kMaxParameterChain) {
+    problem = "is defined through a chain of more than " + std::to_string(kMaxParameterChain) +
+              " parameters, each by the next (" + chain.front() + " -> " + chain[1] + " -> ...)";
+    chain_too_long_ = true;
   } else {
     p.resolving = true;
     chain.push_back(name);
@@ -174,6 +191,7 @@ bool InstanceScope::Resolve(const std::string& name, std::vector<std::string>& c
           p.internal = expr.ConstantValue();
       } else {
         problem = "depends on a parameter that could not be resolved";
+        said_at_the_end = chain_too_long_;  // one message for a long chain, not one per link
       }
     } catch (const ExpressionSyntaxError& e) {
       problem = e.what();
@@ -184,8 +202,9 @@ bool InstanceScope::Resolve(const std::string& name, std::vector<std::string>& c
     p.resolving = false;
   }
   if (problem.empty() && !std::isfinite(p.internal)) problem = "the value is not finite";
+  if (problem.empty()) problem = RangeProblem(*p.decl, p.internal);
   if (!problem.empty()) {
-    if (!p.failed) {
+    if (!p.failed && !said_at_the_end) {
       Location at = p.where;
       if (!p.overridden) at.pointer += "/value";
       diagnostics.Add(at, "parameter " + name + ": " + problem);

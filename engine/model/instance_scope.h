@@ -16,6 +16,10 @@
 
 namespace skidflow {
 
+// The longest chain of parameters each defined by the next that is resolved: resolution
+// recurses along it, once per link.
+inline constexpr std::size_t kMaxParameterChain = 64;
+
 // Converts an override value (a number in `target`'s unit, or {"value", "unit"}) to internal
 // units; sets `problem` if the unit is bad or of another dimension.
 double ConvertOverride(const Json& value, const Unit& target, std::string* problem);
@@ -71,6 +75,7 @@ class InstanceScope {
   std::map<std::string, std::string> bind_;
   std::set<std::string> local_signals_;
   std::map<std::string, ParameterState> parameters_;
+  bool chain_too_long_ = false;  // the chain being resolved is too long: said once, at its end
 };
 
 }  // namespace skidflow

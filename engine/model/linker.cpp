@@ -199,6 +199,7 @@ class Linker {
       if (m.diagram == nullptr)
         diagnostics_.Add(m.where, "instance '" + m.name + "' has no diagram: read the case with LoadCase (engine/spec/loader.h)");
     diagnostics_.ThrowIfAny();
+    CheckSize();
     for (const ModuleInstance& m : case_.modules) scopes_.push_back(std::make_unique<InstanceScope>(m, m.diagram));
     for (auto& scope : scopes_) scope->BindInterface(diagnostics_);
     for (auto& scope : scopes_) scope->DeclareProducedSignals(signals_, diagnostics_);
@@ -218,6 +219,16 @@ class Linker {
   }
 
  private:
+  void CheckSize() const {
+    std::size_t blocks = 0;
+    for (const ModuleInstance& m : case_.modules)
+      if (m.diagram) blocks += m.diagram->blocks.size();
+    if (blocks > kMaxModelBlocks)
+      throw InputError({Problem{Location{case_.path, "", "", ""},
+                                "links " + std::to_string(blocks) + " blocks; at most " +
+                                    std::to_string(kMaxModelBlocks) + " are allowed"}});
+  }
+
   // "instance.PARAM" (the instance itself may be "composite.instance"), a composite's
   // parameter (passed down to its instances), or "PARAM" of the one instance that has it.
   void ApplyOverrides() {

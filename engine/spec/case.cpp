@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <set>
 
+#include "engine/spec/diagram.h"
 #include "engine/spec/run_options.h"
 
 namespace skidflow {
@@ -50,9 +51,9 @@ std::vector<ModuleInstance> ParseModules(ObjectReader& top, Diagnostics& d, bool
         ObjectReader r((*modules)[i], at, d);
         r.AllowOnly({"instance", "diagram", "bind", "parameters"});
         ModuleInstance m;
-        m.name = r.RequireString("instance");
+        m.name = r.RequireNonEmptyString("instance");
         m.where = at;
-        std::string diagram = r.RequireString("diagram");
+        std::string diagram = r.RequireNonEmptyString("diagram");
         m.diagram_path = diagram;  // as written: the loader resolves it against the file that says it
         if (!m.name.empty() && !names.insert(m.name).second)
           r.Problem("instance", "instance name '" + m.name + "' is used twice");
@@ -85,6 +86,11 @@ std::vector<ModuleInstance> ParseModules(ObjectReader& top, Diagnostics& d, bool
 Case ParseCase(const Json& json, const std::string& path, Diagnostics& d) {
   Case c;
   c.path = path;
+  if (IsDiagramJson(json) && !json.contains("modules")) {
+    d.Add(Location{path, "", "", ""}, "this is a diagram, not a case: a case lists the \"modules\" to link "
+                                      "(a diagram can be one, with its path as the module's \"diagram\")");
+    return c;
+  }
   ObjectReader top(json, Location{path, "", "", ""}, d);
   top.AllowOnly({"name", "title", "notes", "modules", "parameters", "initial", "run", "record", "trim", "metrics"});
   if (const Json* m = top.Get("metrics")) c.metrics = ParseMetrics(*m, top.At("metrics"), d);

@@ -100,7 +100,7 @@ void ReadModuleHeader(ObjectReader& top, Diagnostics& d, Diagram& diagram) {
         Location at = top.At("parameters");
         at.pointer = PointerTo(at.pointer, it.key());
         ObjectReader r(it.value(), at, d);
-        r.AllowOnly({"value", "unit", "source", "description"});
+        r.AllowOnly({"value", "unit", "source", "description", "range"});
         ParameterDecl p;
         p.name = it.key();
         p.where = at;
@@ -113,6 +113,9 @@ void ReadModuleHeader(ObjectReader& top, Diagnostics& d, Diagram& diagram) {
         std::optional<Unit> unit = ReadUnit(r, "unit", true);
         if (unit) p.unit = *unit;
         p.source = r.RequireString("source");
+        p.range = r.OptionalString("range");
+        if (r.Has("range") && p.range != "positive" && p.range != "non-negative")
+          r.Problem("range", "expected \"positive\" or \"non-negative\", got \"" + p.range + "\"");
         r.OptionalString("description");
         if (r.ok()) diagram.parameters.push_back(p);
       }
@@ -121,6 +124,10 @@ void ReadModuleHeader(ObjectReader& top, Diagnostics& d, Diagram& diagram) {
 }
 
 Diagram ParseDiagram(const Json& json, const std::string& path) {
+  if (json.is_object() && json.contains("modules") && !json.contains("blocks"))
+    throw InputError({Problem{Location{path, "", "", ""},
+                              "this is a case, not a diagram: a diagram has \"blocks\", a case "
+                              "\"modules\" (a case cannot be a module of another)"}});
   Diagnostics d;
   Diagram diagram;
   diagram.path = path;
@@ -129,17 +136,20 @@ Diagram ParseDiagram(const Json& json, const std::string& path) {
   ReadModuleHeader(top, d, diagram);
   const Json* blocks = top.Require("blocks");
   if (blocks != nullptr && !blocks->is_array()) top.Problem("blocks", "expected an array of blocks");
-  if (blocks != nullptr && blocks->is_array()) {
+  if (blocks != nullptr && blocks->is_array() && blocks->size() > kMaxModelBlocks)
+    top.Problem("blocks", "the diagram has " + std::to_string(blocks->size()) + " blocks; at most " +
+                              std::to_string(kMaxModelBlocks) + " are allowed");
+  else if (blocks != nullptr && blocks->is_array()) {
     std::set<std::string> ids;
     for (std::size_t i = 0; i < blocks->size(); ++i) {
       Location at = top.At("blocks");
       at.pointer = PointerTo(at.pointer, i);
       ObjectReader r((*blocks)[i], at, d);
       BlockDecl b;
-      b.id = r.RequireString("id");
+      b.id = r.RequireNonEmptyString("id");
       b.type = r.RequireString("type");
       b.eq = r.OptionalString("eq", b.id);
-      b.out = r.RequireString("out");
+      b.out = r.RequireNonEmptyString("out");
       at.block = b.id;
       at.eq = b.eq;
       ObjectReader rb((*blocks)[i], at, d);  // the same object, now naming the block

@@ -4,7 +4,8 @@
 //     "notes": "..." or [...],
 //     "interface": { "inputs":  [ {"name": "PB", "unit": "psi", "description": "..."} ],
 //                    "outputs": [ {"name": "TBT", "unit": "lbf*in", "description": "..."} ] },
-//     "parameters": { "CB1": {"value": 6.2e5, "unit": "lbf/in", "source": "eq 1.14"} },
+//     "parameters": { "CB1": {"value": 6.2e5, "unit": "lbf/in", "source": "eq 1.14",
+//                             "range": "positive"} },
 //     "blocks": [ {"id": "1.9", "type": "function", "out": "TBT", "unit": "lbf*in",
 //                  "expr": "2*RBT*NR*FB*MUBS", "provenance": "reading", "reason": "..."} ] }
 //
@@ -33,6 +34,9 @@ struct ParameterDecl {
   Json value;  // a number in `unit`, or an expression (string) of other parameters
   Unit unit;
   std::string source;
+  // "positive" or "non-negative" where the physics demands it (a mass, a stiffness, an area,
+  // a time constant), checked at link whatever value a case gives; "" for any value.
+  std::string range;
   Location where;
 };
 
@@ -55,6 +59,11 @@ struct Diagram {
   const SignalDecl* FindOutput(const std::string& name) const;
   const ParameterDecl* FindParameter(const std::string& name) const;
 };
+
+// The most blocks a linked model may have, and so one diagram (the repository's largest
+// model, the F-111 system, has 139): the Jacobian pattern holds signals x states and
+// states x states bits, 150 MB at 20,000 blocks that all have a state.
+inline constexpr std::size_t kMaxModelBlocks = 20000;
 
 // The keys every block may have, whatever its type.
 const std::vector<std::string>& CommonBlockKeys();
