@@ -10,6 +10,10 @@
 // Modes (a relay's on/off, a clamp's active limit, a step source's before/after) change only
 // in UpdateMode, which the simulation calls between accepted steps, never inside a step's
 // stages: within a step every block is a smooth function of t and x.
+//
+// A block is immutable once linked: its modes are not members but doubles of the run's flat
+// mode array `m` (engine/model/run_state.h), num_modes() of them from mode_index(), as its
+// states are in `x` from state_index(). So one linked model serves many runs at once.
 #pragma once
 
 #include <limits>
@@ -27,6 +31,7 @@ struct EvalContext {
   const double* x;  // all states
   double* xdot;     // all state derivatives
   double* y;        // all signals
+  const double* m;  // all modes
 };
 
 // What a block is, where it came from, and what the report says of it.
@@ -60,6 +65,10 @@ class Block {
   virtual int num_states() const { return 0; }
   int state_index() const { return state_index_; }
   void set_state_index(int index) { state_index_ = index; }
+  // The block's modes: m[mode_index()] to m[mode_index() + num_modes() - 1].
+  virtual int num_modes() const { return 0; }
+  int mode_index() const { return mode_index_; }
+  void set_mode_index(int index) { mode_index_ = index; }
   // True for blocks whose drawing is an integrator triangle.
   virtual bool draws_as_integrator() const { return false; }
 
@@ -73,14 +82,19 @@ class Block {
   virtual void EmitDerivative(CodeWriter& /*w*/) const {}
   // Writes the block's initial states (x points at the block's first state).
   virtual void InitialState(double* /*x*/) const {}
-  // Overrides the initial value of the (single) state; false if the block has no state.
-  virtual bool SetInitialValue(double /*value*/) { return false; }
-  // Restores the mode a run starts in (t is the start time).
-  virtual void ResetMode(double /*t*/) {}
-  // Between steps: sets the mode from the current signals (and may project the state back
-  // inside a limit). Returns true if the mode changed, so that the derivative must be
-  // evaluated again and a multistep solver restarted; a projection alone does not count.
-  virtual bool UpdateMode(double /*t*/, double* /*x*/, const double* /*y*/) { return false; }
+  // Whether a run may start the (single) state at another value than InitialState's (an
+  // integrator's or lag's output; a case's "initial").
+  virtual bool takes_initial_value() const { return false; }
+  // Writes the modes a run starts in into m (all modes), from the start time t and the
+  // initial states x (all states).
+  virtual void ResetMode(double /*t*/, const double* /*x*/, double* /*m*/) const {}
+  // Between steps: sets the mode in m (all modes) from the current signals (and may project
+  // the state back inside a limit). Returns true if the mode changed, so that the derivative
+  // must be evaluated again and a multistep solver restarted; a projection alone does not
+  // count.
+  virtual bool UpdateMode(double /*t*/, double* /*x*/, const double* /*y*/, double* /*m*/) const {
+    return false;
+  }
   // Switching functions, for solvers that locate mode changes by root-finding (CVODE): each
   // changes sign where UpdateMode would switch the mode, given the present mode. Written
   // from the signals of an evaluation at the point asked.
@@ -88,7 +102,7 @@ class Block {
   virtual void Roots(const EvalContext& /*c*/, double* /*g*/) const {}
   // Whether UpdateMode and NextBreakpoint do anything, so that the simulation asks only
   // those blocks between steps.
-  virtual bool has_modes() const { return false; }
+  bool has_modes() const { return num_modes() > 0; }
   virtual bool has_breakpoints() const { return false; }
   // The earliest time after t at which the block changes abruptly by itself (a step
   // source's switching time), so that the solver can land on it; infinity if none.
@@ -102,6 +116,7 @@ class Block {
   std::vector<Input> inputs_;
   int output_slot_ = -1;
   int state_index_ = -1;
+  int mode_index_ = -1;
 
   friend class BlockBuilder;
 };

@@ -41,7 +41,8 @@ class FunctionBlock : public Block {
       return;
     }
     // Before the first mode update (the start, the trim) the condition is evaluated live.
-    const double take_true = mode_ < 0.0 ? condition_.Evaluate(c.y) : mode_;
+    const double mode = c.m[mode_index_];
+    const double take_true = mode < 0.0 ? condition_.Evaluate(c.y) : mode;
     c.y[output_slot_] = take_true != 0.0 ? when_true_.Evaluate(c.y) : when_false_.Evaluate(c.y);
   }
   void EmitOutput(CodeWriter& w) const override {
@@ -50,19 +51,21 @@ class FunctionBlock : public Block {
       w.Statement(w.Y(output_slot_) + " = " + w.Expression(root) + ";");
       return;
     }
-    const std::string mode = w.Mode(&mode_);
+    const std::string mode = w.Mode(mode_index_);
     w.Statement(w.Y(output_slot_) + " = (" + mode + " < 0.0 ? " + w.Expression(*root.args[0]) + " : " +
                 mode + ") != 0.0 ? " + w.Expression(*root.args[1]) + " : " +
                 w.Expression(*root.args[2]) + ";");
   }
 
-  bool has_modes() const override { return switching_; }
-  void ResetMode(double /*t*/) override { mode_ = -1.0; }
-  bool UpdateMode(double /*t*/, double* /*x*/, const double* y) override {
+  // One mode when switching: -1 not yet chosen; 1 the true branch; 0 the false branch.
+  int num_modes() const override { return switching_ ? 1 : 0; }
+  void ResetMode(double /*t*/, const double* /*x*/, double* m) const override { m[mode_index_] = -1.0; }
+  bool UpdateMode(double /*t*/, double* /*x*/, const double* y, double* m) const override {
     if (!switching_) return false;
-    const double before = mode_;
-    mode_ = condition_.Evaluate(y) != 0.0 ? 1.0 : 0.0;
-    return before >= 0.0 && mode_ != before;  // the first choice follows the live value
+    double& mode = m[mode_index_];
+    const double before = mode;
+    mode = condition_.Evaluate(y) != 0.0 ? 1.0 : 0.0;
+    return before >= 0.0 && mode != before;  // the first choice follows the live value
   }
   int num_roots() const override { return switching_ ? 1 : 0; }
   void Roots(const EvalContext& c, double* g) const override {
@@ -82,7 +85,6 @@ class FunctionBlock : public Block {
   ExpressionProgram program_;
   bool switching_ = false;
   ExpressionProgram condition_, left_, right_, when_true_, when_false_;
-  double mode_ = -1.0;  // -1: not yet chosen; 1: the true branch; 0: the false branch
 };
 
 }  // namespace

@@ -19,6 +19,8 @@ add_executable(skidflow_tests
   run/trim_metrics_test.cpp
   run/native_test.cpp
   model/jacobian_pattern_test.cpp
+  model/run_state_test.cpp
+  run/parallel_runs_test.cpp
   solvers/sundials_kernels_test.cpp
   solvers/small_lu_test.cpp
   diagrams/brake_test.cpp

@@ -23,10 +23,7 @@ class IntegratorBlock : public Block {
     w.Statement(w.Xdot(state_index_) + " = " + w.Y(inputs_[0].slot) + ";");
   }
   void InitialState(double* x) const override { x[0] = initial_; }
-  bool SetInitialValue(double value) override {
-    initial_ = value;
-    return true;
-  }
+  bool takes_initial_value() const override { return true; }
 
  private:
   double initial_;

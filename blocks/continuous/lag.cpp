@@ -24,10 +24,7 @@ class LagBlock : public Block {
                 ") / " + w.Constant(tau_) + ";");
   }
   void InitialState(double* x) const override { x[0] = initial_; }
-  bool SetInitialValue(double value) override {
-    initial_ = value;
-    return true;
-  }
+  bool takes_initial_value() const override { return true; }
 
  private:
   double tau_, initial_;

@@ -14,12 +14,15 @@ class LimitedIntegratorBlock : public Block {
       : initial_(initial), lower_(lower), upper_(upper) {}
   int num_states() const override { return 1; }
   bool draws_as_integrator() const override { return true; }
+  // One mode, the gate as kernels::GatedRate takes it: 1 held on the upper limit, -1 on the
+  // lower, 0 free.
+  int num_modes() const override { return 1; }
 
   void CalcOutput(const EvalContext& c) const override {
     c.y[output_slot_] = kernels::Clamp(c.x[state_index_], lower_, upper_);
   }
   void CalcDerivative(const EvalContext& c) const override {
-    c.xdot[state_index_] = kernels::GatedRate(c.y[inputs_[0].slot], gate_);
+    c.xdot[state_index_] = kernels::GatedRate(c.y[inputs_[0].slot], c.m[mode_index_]);
   }
   void EmitOutput(CodeWriter& w) const override {
     w.Statement(w.Y(output_slot_) + " = kernels::Clamp(" + w.X(state_index_) + ", " +
@@ -27,51 +30,43 @@ class LimitedIntegratorBlock : public Block {
   }
   void EmitDerivative(CodeWriter& w) const override {
     w.Statement(w.Xdot(state_index_) + " = kernels::GatedRate(" + w.Y(inputs_[0].slot) + ", " +
-                w.Mode(&gate_) + ");");
+                w.Mode(mode_index_) + ");");
   }
   void InitialState(double* x) const override { x[0] = initial_; }
-  bool SetInitialValue(double value) override {
-    initial_ = value;
-    return true;
-  }
-  bool has_modes() const override { return true; }
+  bool takes_initial_value() const override { return true; }
   // No switching functions: held on a limit by an input that tends to zero (a decaying
   // rate), the sign of the input flickers with rounding, and a solver locating each flicker
   // would chatter; the limit is taken and let go between steps.
-  void ResetMode(double /*t*/) override {
-    SetMode(initial_ >= upper_ ? Mode::kUpper : (initial_ <= lower_ ? Mode::kLower : Mode::kFree));
+  void ResetMode(double /*t*/, const double* x, double* m) const override {
+    const double initial = x[state_index_];
+    m[mode_index_] = initial >= upper_ ? kUpper : (initial <= lower_ ? kLower : kFree);
   }
 
   // Takes a limit when the state has reached it and the input pushes outward; releases it
   // when the input turns back. A state that overshot inside the last step is put back on
   // the limit it crossed.
-  bool UpdateMode(double /*t*/, double* x, const double* y) override {
+  bool UpdateMode(double /*t*/, double* x, const double* y, double* m) const override {
     double& state = x[state_index_];
     double u = y[inputs_[0].slot];
-    Mode before = mode_;
+    double& gate = m[mode_index_];
+    const double before = gate;
     if (state >= upper_) {
       state = upper_;
-      SetMode(u > 0.0 ? Mode::kUpper : Mode::kFree);
+      gate = u > 0.0 ? kUpper : kFree;
     } else if (state <= lower_) {
       state = lower_;
-      SetMode(u < 0.0 ? Mode::kLower : Mode::kFree);
+      gate = u < 0.0 ? kLower : kFree;
     } else {
-      SetMode(Mode::kFree);
+      gate = kFree;
     }
     // A projection back onto the limit it reached only removes a step's overshoot; the
     // derivative changes only with the mode, so only a mode change restarts the solver.
-    return mode_ != before;
+    return gate != before;
   }
 
  private:
-  enum class Mode { kFree, kLower, kUpper };
+  static constexpr double kFree = 0.0, kLower = -1.0, kUpper = 1.0;
   double initial_, lower_, upper_;
-  void SetMode(Mode mode) {
-    mode_ = mode;
-    gate_ = mode == Mode::kUpper ? 1.0 : (mode == Mode::kLower ? -1.0 : 0.0);
-  }
-  Mode mode_ = Mode::kFree;
-  double gate_ = 0.0;  // the mode as kernels::GatedRate takes it, which native code reads
 };
 }  // namespace
 

@@ -16,39 +16,39 @@ class RelayBlock : public Block {
     on_value_ = on_value;
     off_value_ = off_value;
     initially_on_ = initially_on;
-    SetOn(false);
   }
 
-  void CalcOutput(const EvalContext& c) const override { c.y[output_slot_] = output_; }
+  // Modes: whether it is on, and the value of the present mode, which native code reads.
+  int num_modes() const override { return 2; }
+  void CalcOutput(const EvalContext& c) const override { c.y[output_slot_] = c.m[mode_index_ + 1]; }
   void EmitOutput(CodeWriter& w) const override {
-    w.Statement(w.Y(output_slot_) + " = " + w.Mode(&output_) + ";");
+    w.Statement(w.Y(output_slot_) + " = " + w.Mode(mode_index_ + 1) + ";");
   }
-  bool has_modes() const override { return true; }
   // Off, it switches on where the input rises through on_above; on, off where it falls
   // through off_below.
   int num_roots() const override { return 1; }
   void Roots(const EvalContext& c, double* g) const override {
     double u = c.y[inputs_[0].slot];
-    g[0] = on_ ? u - off_below_ : u - on_above_;
+    g[0] = c.m[mode_index_] != 0.0 ? u - off_below_ : u - on_above_;
   }
-  void ResetMode(double /*t*/) override { SetOn(initially_on_); }
-  bool UpdateMode(double /*t*/, double* /*x*/, const double* y) override {
+  void ResetMode(double /*t*/, const double* /*x*/, double* m) const override {
+    SetOn(initially_on_, m);
+  }
+  bool UpdateMode(double /*t*/, double* /*x*/, const double* y, double* m) const override {
     double u = y[inputs_[0].slot];
-    bool before = on_;
-    if (!on_ && u >= on_above_) SetOn(true);
-    else if (on_ && u <= off_below_) SetOn(false);
-    return on_ != before;
+    const bool before = m[mode_index_] != 0.0;
+    if (!before && u >= on_above_) SetOn(true, m);
+    else if (before && u <= off_below_) SetOn(false, m);
+    return (m[mode_index_] != 0.0) != before;
   }
 
  private:
   double on_above_ = 0, off_below_ = 0, on_value_ = 0, off_value_ = 0;
   bool initially_on_ = false;
-  void SetOn(bool on) {
-    on_ = on;
-    output_ = on ? on_value_ : off_value_;
+  void SetOn(bool on, double* m) const {
+    m[mode_index_] = on ? 1.0 : 0.0;
+    m[mode_index_ + 1] = on ? on_value_ : off_value_;
   }
-  bool on_ = false;
-  double output_ = 0.0;  // the value of the present mode, which native code reads
 };
 }  // namespace
 

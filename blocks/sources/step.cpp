@@ -10,18 +10,19 @@ namespace {
 class StepBlock : public Block {
  public:
   StepBlock(double time, double before, double after)
-      : time_(time), before_(before), after_(after), output_(before) {}
-  void CalcOutput(const EvalContext& c) const override { c.y[output_slot_] = output_; }
+      : time_(time), before_(before), after_(after) {}
+  // Modes: whether it has stepped, and the value of the present mode, which native code reads.
+  int num_modes() const override { return 2; }
+  void CalcOutput(const EvalContext& c) const override { c.y[output_slot_] = c.m[mode_index_ + 1]; }
   void EmitOutput(CodeWriter& w) const override {
-    w.Statement(w.Y(output_slot_) + " = " + w.Mode(&output_) + ";");
+    w.Statement(w.Y(output_slot_) + " = " + w.Mode(mode_index_ + 1) + ";");
   }
-  bool has_modes() const override { return true; }
   bool has_breakpoints() const override { return true; }
-  void ResetMode(double t) override { SetStepped(t >= time_); }
-  bool UpdateMode(double t, double* /*x*/, const double* /*y*/) override {
-    bool before = stepped_;
-    SetStepped(t >= time_);
-    return stepped_ != before;
+  void ResetMode(double t, const double* /*x*/, double* m) const override { SetStepped(t >= time_, m); }
+  bool UpdateMode(double t, double* /*x*/, const double* /*y*/, double* m) const override {
+    const bool before = m[mode_index_] != 0.0;
+    SetStepped(t >= time_, m);
+    return (m[mode_index_] != 0.0) != before;
   }
   double NextBreakpoint(double t) const override {
     return t < time_ ? time_ : std::numeric_limits<double>::infinity();
@@ -29,12 +30,10 @@ class StepBlock : public Block {
 
  private:
   double time_, before_, after_;
-  void SetStepped(bool stepped) {
-    stepped_ = stepped;
-    output_ = stepped ? after_ : before_;
+  void SetStepped(bool stepped, double* m) const {
+    m[mode_index_] = stepped ? 1.0 : 0.0;
+    m[mode_index_ + 1] = stepped ? after_ : before_;
   }
-  bool stepped_ = false;
-  double output_;  // the value of the present mode, which native code reads
 };
 }  // namespace
 

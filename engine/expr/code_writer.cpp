@@ -17,11 +17,6 @@ std::string CodeWriter::Array(const std::vector<double>& values) {
   return ref;
 }
 
-std::string CodeWriter::Mode(const double* mode) {
-  modes_.push_back(mode);
-  return "(*m[" + std::to_string(modes_.size() - 1) + "])";
-}
-
 void CodeWriter::Statement(const std::string& statement) { body_ += "  " + statement + "\n"; }
 
 void CodeWriter::Comment(const std::string& text) {

@@ -1,10 +1,10 @@
 // Writing a model as C++ source: the statements each block emits for its output and its
-// derivative, with the model's numbers held apart in a constant array `k` and the blocks'
-// modes read through pointers `m`. The source thus depends on the diagrams' structure only, so
+// derivative, with the model's numbers held apart in a constant array `k` and the run's
+// modes read from its flat mode array `m` (engine/model/run_state.h). The source thus depends on the diagrams' structure only, so
 // one compiled library serves every parameter set of a study (engine/run/native_evaluation.h).
 //
 // The generated function: void skidflow_evaluate(double t, const double* x, double* xdot,
-//   double* y, const double* k, const double* const* m)
+//   double* y, const double* k, const double* m)
 // with the model's signal array y and state vector x, as Model::Evaluate.
 #pragma once
 
@@ -26,8 +26,9 @@ class CodeWriter {
   std::string Constant(double value);
   // A run of numbers (a table): appended to the constant array; returns "(k + i)".
   std::string Array(const std::vector<double>& values);
-  // A block's mode, a double the block keeps up to date between steps; returns "(*m[i])".
-  std::string Mode(const double* mode);
+  // Mode `index` of the run's mode array (Block::mode_index() plus the mode's offset), which
+  // the run keeps up to date between steps; returns "m[index]".
+  static std::string Mode(int index) { return "m[" + std::to_string(index) + "]"; }
   // The C++ text of a resolved and folded expression, computing exactly what
   // ExpressionProgram computes (engine/expr/expression_program.cpp), operation for operation.
   std::string Expression(const ExprNode& node);
@@ -38,12 +39,10 @@ class CodeWriter {
 
   const std::string& body() const { return body_; }
   const std::vector<double>& constants() const { return constants_; }
-  const std::vector<const double*>& modes() const { return modes_; }
 
  private:
   std::string body_;
   std::vector<double> constants_;
-  std::vector<const double*> modes_;
 };
 
 }  // namespace skidflow

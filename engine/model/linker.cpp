@@ -211,7 +211,6 @@ class Linker {
     ApplyInitialValues();
     diagnostics_.ThrowIfAny();
     Describe();
-    model_.y_.assign(model_.signals_.size(), 0.0);
     return std::move(model_);
   }
 
@@ -296,16 +295,21 @@ class Linker {
       for (const Problem& p : e.problems()) diagnostics_.Add(p.where, p.message);
       return;
     }
-    int state = 0;
+    int state = 0, mode = 0;
     for (int index : order) {
       std::unique_ptr<Block>& b = built_[index];
       if (b->num_states() > 0) {
         b->set_state_index(state);
         state += b->num_states();
       }
+      if (b->num_modes() > 0) {
+        b->set_mode_index(mode);
+        mode += b->num_modes();
+      }
       model_.blocks_.push_back(std::move(b));
     }
     model_.num_states_ = state;
+    model_.num_modes_ = mode;
     for (std::size_t i = 0; i < model_.blocks_.size(); ++i) {
       Block* b = model_.blocks_[i].get();
       if (b->num_states() > 0) model_.stateful_.push_back(b);
@@ -321,21 +325,13 @@ class Linker {
       model_.signals_[model_.blocks_[i]->output_slot()].producer = static_cast<int>(i);
   }
 
+  // The blocks' initial states, then the case's "initial" on them: the model's initial
+  // state, which every run state starts from unless the run sets its own.
   void ApplyInitialValues() {
-    for (const ValueOverride& o : case_.initial) {
-      int slot = model_.FindSignal(o.name);
-      if (slot < 0) {
-        diagnostics_.Add(o.where, "no signal '" + o.name + "' to set an initial value for");
-        continue;
-      }
-      const SignalInfo& s = model_.signals_[slot];
-      std::string problem;
-      double v = ConvertOverride(o.value, s.unit, &problem);
-      Block* b = s.producer >= 0 ? model_.blocks_[s.producer].get() : nullptr;
-      if (!problem.empty()) diagnostics_.Add(o.where, problem);
-      else if (b == nullptr || !b->SetInitialValue(v))
-        diagnostics_.Add(o.where, "signal '" + o.name + "' is not the output of an integrator or lag, so it has no initial value");
-    }
+    model_.initial_.assign(static_cast<std::size_t>(model_.num_states_), 0.0);
+    for (const Block* b : model_.stateful_) b->InitialState(model_.initial_.data() + b->state_index());
+    for (const auto& [index, value] : model_.ResolveInitialValues(case_.initial, diagnostics_))
+      model_.initial_[static_cast<std::size_t>(index)] = value;
   }
 
   void Describe() {

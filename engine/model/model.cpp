@@ -1,10 +1,49 @@
 #include "engine/model/model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <stdexcept>
 
+#include "engine/model/instance_scope.h"
+
 namespace skidflow {
+
+struct Model::EvaluatorSlot {
+  std::mutex mutex;         // guards `evaluator`
+  std::mutex making_mutex;  // held while one is made, which may itself read `evaluator`
+  std::shared_ptr<const Evaluator> evaluator;
+};
+
+Model::Model() : evaluator_(std::make_unique<EvaluatorSlot>()) {}
+Model::~Model() = default;
+Model::Model(Model&&) noexcept = default;
+Model& Model::operator=(Model&&) noexcept = default;
+
+std::shared_ptr<const Evaluator> Model::evaluator() const {
+  std::lock_guard<std::mutex> lock(evaluator_->mutex);
+  return evaluator_->evaluator;
+}
+
+void Model::UseEvaluator(std::shared_ptr<const Evaluator> evaluator) const {
+  std::lock_guard<std::mutex> lock(evaluator_->mutex);
+  evaluator_->evaluator = std::move(evaluator);
+}
+
+std::shared_ptr<const Evaluator> Model::EvaluatorOr(
+    const std::function<std::shared_ptr<const Evaluator>()>& make) const {
+  std::lock_guard<std::mutex> making(evaluator_->making_mutex);
+  if (std::shared_ptr<const Evaluator> made = evaluator()) return made;
+  std::shared_ptr<const Evaluator> made = make();
+  UseEvaluator(made);
+  return made;
+}
+
+bool Model::native_compiled_now() const {
+  std::shared_ptr<const Evaluator> e = evaluator();
+  return e && e->made_now();
+}
 
 int Model::FindSignal(const std::string& name) const {
   for (std::size_t i = 0; i < signals_.size(); ++i)
@@ -24,33 +63,77 @@ const Block* Model::FindBlock(const std::string& instance, const std::string& id
   return nullptr;
 }
 
-void Model::InitialState(double* x) const {
-  for (const Block* b : stateful_) b->InitialState(x + b->state_index());
+void Model::InitialState(double* x) const { std::copy(initial_.begin(), initial_.end(), x); }
+
+RunState Model::NewRunState(double t) const {
+  RunState state;
+  state.x.assign(static_cast<std::size_t>(num_states_), 0.0);
+  state.y.assign(signals_.size(), 0.0);
+  state.modes.assign(static_cast<std::size_t>(num_modes_), 0.0);
+  state.initial = initial_;
+  state.evaluator = evaluator();
+  Start(state, t);
+  return state;
 }
 
-void Model::ResetModes(double t) {
-  for (Block* b : moded_) b->ResetMode(t);
+void Model::Start(RunState& state, double t) const {
+  state.t = t;
+  state.x = state.initial;
+  ResetModes(state, t);
 }
 
-void Model::Evaluate(double t, const double* x, double* xdot) {
-  ++evaluations_;
-  if (evaluator_) {
-    evaluator_->Evaluate(t, x, xdot, y_.data());
+std::vector<std::pair<int, double>> Model::ResolveInitialValues(const std::vector<ValueOverride>& values,
+                                                                Diagnostics& d) const {
+  std::vector<std::pair<int, double>> out;
+  for (const ValueOverride& o : values) {
+    int slot = FindSignal(o.name);
+    if (slot < 0) {
+      d.Add(o.where, "no signal '" + o.name + "' to set an initial value for");
+      continue;
+    }
+    const SignalInfo& s = signals_[static_cast<std::size_t>(slot)];
+    std::string problem;
+    double v = ConvertOverride(o.value, s.unit, &problem);
+    const Block* b = s.producer >= 0 ? blocks_[static_cast<std::size_t>(s.producer)].get() : nullptr;
+    if (!problem.empty()) d.Add(o.where, problem);
+    else if (b == nullptr || !b->takes_initial_value())
+      d.Add(o.where, "signal '" + o.name + "' is not the output of an integrator or lag, so it has no initial value");
+    else out.emplace_back(b->state_index(), v);
+  }
+  return out;
+}
+
+void Model::SetInitialValues(RunState& state, const std::vector<ValueOverride>& values) const {
+  Diagnostics d;
+  std::vector<std::pair<int, double>> resolved = ResolveInitialValues(values, d);
+  d.ThrowIfAny();
+  for (const auto& [index, value] : resolved) state.initial[static_cast<std::size_t>(index)] = value;
+}
+
+void Model::ResetModes(RunState& state, double t) const {
+  for (const Block* b : moded_) b->ResetMode(t, state.x.data(), state.modes.data());
+}
+
+void Model::Evaluate(RunState& state, double t, const double* x, double* xdot) const {
+  ++state.evaluations;
+  if (state.evaluator) {
+    state.evaluator->Evaluate(t, x, xdot, state.y.data(), state.modes.data());
     return;
   }
-  EvalContext c{t, x, xdot, y_.data()};
+  EvalContext c{t, x, xdot, state.y.data(), state.modes.data()};
   for (const auto& b : blocks_) b->CalcOutput(c);
   for (const Block* b : stateful_) b->CalcDerivative(c);
 }
 
-bool Model::UpdateModes(double t, double* x) {
+bool Model::UpdateModes(RunState& state, double t, double* x) const {
   bool changed = false;
-  for (Block* b : moded_) changed = b->UpdateMode(t, x, y_.data()) || changed;
+  for (const Block* b : moded_) changed = b->UpdateMode(t, x, state.y.data(), state.modes.data()) || changed;
   return changed;
 }
 
-void Model::Roots(double t, const double* x, double* g) {
-  EvalContext c{t, x, nullptr, y_.data()};
+void Model::Roots(const RunState& state, double t, const double* x, double* g) const {
+  // Roots only read the signals; the context's y is writable for CalcOutput's sake.
+  EvalContext c{t, x, nullptr, const_cast<double*>(state.y.data()), state.modes.data()};
   for (const Block* b : rooted_) {
     b->Roots(c, g);
     g += b->num_roots();
@@ -72,7 +155,7 @@ std::string Model::Describe(const Block& block) {
   return out;
 }
 
-std::string Model::DiagnoseNonFinite(double t, const double* x) {
+std::string Model::DiagnoseNonFinite(RunState& state, double t, const double* x) const {
   for (int i = 0; i < num_states_; ++i) {
     if (std::isfinite(x[i])) continue;
     for (const Block* b : stateful_)
@@ -81,10 +164,10 @@ std::string Model::DiagnoseNonFinite(double t, const double* x) {
                " (the step before produced it; a tighter tolerance or smaller step may help)";
   }
   std::vector<double> xdot(static_cast<std::size_t>(num_states_) + 1, 0.0);
-  EvalContext c{t, x, xdot.data(), y_.data()};
+  EvalContext c{t, x, xdot.data(), state.y.data(), state.modes.data()};
   for (const auto& b : blocks_) {
     b->CalcOutput(c);
-    double v = y_[b->output_slot()];
+    double v = state.y[static_cast<std::size_t>(b->output_slot())];
     if (!std::isfinite(v))
       return Describe(*b) + " (" + b->info().where.Describe() + ") gives " + b->info().output +
              " = " + FormatNumber(v) + ": " + b->ExplainNonFinite(c);
@@ -101,32 +184,42 @@ std::string Model::DiagnoseNonFinite(double t, const double* x) {
   return "";
 }
 
+namespace {
+// A run state at 0 whose signals are zero but for `inputs`; throws on an unknown name.
+RunState BlockTestState(const Model& model, const std::vector<std::pair<std::string, double>>& inputs) {
+  RunState state = model.NewRunState(0.0);
+  for (const auto& [name, value] : inputs) {
+    int slot = model.FindSignal(name);
+    if (slot < 0) throw std::invalid_argument("no signal named '" + name + "'");
+    state.y[static_cast<std::size_t>(slot)] = value;
+  }
+  return state;
+}
+}  // namespace
+
 double Model::EvaluateBlock(const Block& block,
                             const std::vector<std::pair<std::string, double>>& inputs, double t,
-                            const std::vector<double>& x) {
-  for (const auto& [name, value] : inputs) {
-    int slot = FindSignal(name);
-    if (slot < 0) throw std::invalid_argument("no signal named '" + name + "'");
-    y_[slot] = value;
-  }
+                            const std::vector<double>& x) const {
+  RunState state = BlockTestState(*this, inputs);
   std::vector<double> states = x;
   states.resize(static_cast<std::size_t>(num_states_) + 1, 0.0);
   std::vector<double> xdot(states.size(), 0.0);
-  EvalContext c{t, states.data(), xdot.data(), y_.data()};
+  EvalContext c{t, states.data(), xdot.data(), state.y.data(), state.modes.data()};
   block.CalcOutput(c);
-  return y_[block.output_slot()];
+  return state.y[static_cast<std::size_t>(block.output_slot())];
 }
 
 double Model::EvaluateBlockDerivative(const Block& block,
                                       const std::vector<std::pair<std::string, double>>& inputs,
-                                      const std::vector<double>& x) {
-  EvaluateBlock(block, inputs, 0.0, x);
+                                      const std::vector<double>& x) const {
+  RunState state = BlockTestState(*this, inputs);
   std::vector<double> states = x;
   states.resize(static_cast<std::size_t>(num_states_) + 1, 0.0);
   std::vector<double> xdot(states.size(), 0.0);
-  EvalContext c{0.0, states.data(), xdot.data(), y_.data()};
+  EvalContext c{0.0, states.data(), xdot.data(), state.y.data(), state.modes.data()};
+  block.CalcOutput(c);
   block.CalcDerivative(c);
-  return xdot[block.state_index()];
+  return xdot[static_cast<std::size_t>(block.state_index())];
 }
 
 }  // namespace skidflow

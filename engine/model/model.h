@@ -1,14 +1,22 @@
 // The linked model: every block of every module instance in one evaluation order, over one
-// flat signal array and one flat state vector. Built by Link (engine/model/linker.h).
+// flat signal array, one flat state vector and one flat mode array. Built by Link
+// (engine/model/linker.h), and not changed by running it: every run keeps its time, states,
+// signals, modes and initial values in its own RunState (engine/model/run_state.h), and the
+// model's methods that evaluate are const, so runs on one model may go on in parallel.
 #pragma once
 
+#include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "blocks/block.h"
-#include "engine/expr/expression.h"
+#include "engine/core/error.h"
 #include "engine/core/units.h"
+#include "engine/expr/expression.h"
+#include "engine/model/run_state.h"
+#include "engine/spec/case.h"
 
 namespace skidflow {
 
@@ -17,9 +25,10 @@ namespace skidflow {
 class Evaluator {
  public:
   virtual ~Evaluator() = default;
-  // Writes every signal into y and every state derivative into xdot at (t, x), exactly as
-  // the blocks evaluated in order would.
-  virtual void Evaluate(double t, const double* x, double* xdot, double* y) const = 0;
+  // Writes every signal into y and every state derivative into xdot at (t, x) with the modes
+  // m, exactly as the blocks evaluated in order would. Called from several threads at once
+  // (one run each), so it must not change the evaluator.
+  virtual void Evaluate(double t, const double* x, double* xdot, double* y, const double* m) const = 0;
   // Whether the evaluator was made for this run (false if it was found ready, e.g. cached).
   virtual bool made_now() const = 0;
 };
@@ -41,11 +50,12 @@ struct InstanceInfo {
 
 class Model {
  public:
-  Model() = default;
+  Model();
+  ~Model();
   Model(const Model&) = delete;
   Model& operator=(const Model&) = delete;
-  Model(Model&&) = default;
-  Model& operator=(Model&&) = default;
+  Model(Model&&) noexcept;
+  Model& operator=(Model&&) noexcept;
 
   int num_signals() const { return static_cast<int>(signals_.size()); }
   int num_states() const { return num_states_; }
@@ -60,40 +70,63 @@ class Model {
   // if there is no such signal.
   std::optional<Expression::Binding> BindSignal(const std::string& name) const;
 
+  int num_modes() const { return num_modes_; }
+  // The states a run starts from unless told otherwise: the blocks' initial values with the
+  // case's "initial" applied.
   void InitialState(double* x) const;
-  void ResetModes(double t);
-  // Evaluates every block at (t, x): signals into y(), derivatives into xdot.
-  void Evaluate(double t, const double* x, double* xdot);
-  // From now on Evaluate runs this evaluator (compiled code: UseNativeEvaluation,
-  // engine/run/native_evaluation.h) instead of the blocks one by one; nullptr returns to the
-  // blocks. Diagnostics and per-block evaluation always use the blocks.
-  void UseEvaluator(std::shared_ptr<const Evaluator> evaluator) { evaluator_ = std::move(evaluator); }
-  bool evaluates_natively() const { return evaluator_ != nullptr; }
-  bool native_compiled_now() const { return evaluator_ && evaluator_->made_now(); }
-  const double* y() const { return y_.data(); }
-  double* mutable_y() { return y_.data(); }
-  // Between steps, with y() evaluated at (t, x): lets every block with modes switch.
+  // A run state for this model: its arrays sized, `initial` the model's initial state, and
+  // started at t (Start); it evaluates through the model's evaluator (UseEvaluator), if any.
+  RunState NewRunState(double t = 0.0) const;
+  // (Re)starts a run at t: x from state.initial, every mode as the run starts.
+  void Start(RunState& state, double t) const;
+  // Sets initial values of this run alone, by signal name in the value's unit (as a case's
+  // "initial"): resolves every one and throws InputError naming all that fail, else writes
+  // them into state.initial. Start the state afterwards.
+  void SetInitialValues(RunState& state, const std::vector<ValueOverride>& values) const;
+  // The same resolution, problems added to `d`: (state index, internal value) pairs.
+  std::vector<std::pair<int, double>> ResolveInitialValues(const std::vector<ValueOverride>& values,
+                                                           Diagnostics& d) const;
+  // Sets every mode in state.modes as a run starts at t from the states in state.x.
+  void ResetModes(RunState& state, double t) const;
+  // Evaluates every block at (t, x) with the state's modes: signals into state.y,
+  // derivatives into xdot.
+  void Evaluate(RunState& state, double t, const double* x, double* xdot) const;
+  // The model's evaluator, which runs may use instead of the blocks one by one (compiled
+  // code: UseNativeEvaluation, engine/run/native_evaluation.h); nullptr if none. New run
+  // states take it. Diagnostics and per-block evaluation always use the blocks. It is made
+  // from the structure alone, a cache rather than a part of the model, so a const model
+  // takes it; these four are safe to call from several threads at once.
+  std::shared_ptr<const Evaluator> evaluator() const;
+  // Sets it (nullptr: none); runs already going keep the one they started with.
+  void UseEvaluator(std::shared_ptr<const Evaluator> evaluator) const;
+  // The evaluator, first made by `make` if there is none: of several runs asking at once,
+  // one makes it and the others wait for it.
+  std::shared_ptr<const Evaluator> EvaluatorOr(
+      const std::function<std::shared_ptr<const Evaluator>()>& make) const;
+  bool evaluates_natively() const { return evaluator() != nullptr; }
+  bool native_compiled_now() const;
+  // Between steps, with state.y evaluated at (t, x): lets every block with modes switch.
   // Returns true if a mode or a state changed (the derivative must then be evaluated again).
-  bool UpdateModes(double t, double* x);
-  // The switching functions of all blocks (Block::Roots), from the signals of the last
-  // evaluation, which must have been at (t, x).
+  bool UpdateModes(RunState& state, double t, double* x) const;
+  // The switching functions of all blocks (Block::Roots), from the signals of the state's
+  // last evaluation, which must have been at (t, x).
   int num_roots() const { return num_roots_; }
-  void Roots(double t, const double* x, double* g);
+  void Roots(const RunState& state, double t, const double* x, double* g) const;
   // The earliest block breakpoint after t (infinity if none).
   double NextBreakpoint(double t) const;
-  // Evaluates block by block at (t, x) and describes the first block whose output or
-  // derivative is not finite, with its inputs; "" if everything is finite.
-  std::string DiagnoseNonFinite(double t, const double* x);
-  // Evaluates one block alone with its inputs set to `inputs` (global name, internal value);
-  // states are those of `x` (or zero). For per-equation tests. Throws on an unknown name.
+  // Evaluates block by block at (t, x) with the state's modes and describes the first block
+  // whose output or derivative is not finite, with its inputs; "" if everything is finite.
+  std::string DiagnoseNonFinite(RunState& state, double t, const double* x) const;
+  // Evaluates one block alone with its inputs set to `inputs` (global name, internal value),
+  // other signals zero, modes as a run starting at 0 has them; states are those of `x` (or
+  // zero). For per-equation tests. Throws on an unknown name.
   double EvaluateBlock(const Block& block, const std::vector<std::pair<std::string, double>>& inputs,
-                       double t = 0.0, const std::vector<double>& x = {});
+                       double t = 0.0, const std::vector<double>& x = {}) const;
   // The derivative a stateful block writes when evaluated as above.
   double EvaluateBlockDerivative(const Block& block,
                                  const std::vector<std::pair<std::string, double>>& inputs,
-                                 const std::vector<double>& x);
+                                 const std::vector<double>& x) const;
 
-  long evaluations() const { return evaluations_; }
   // A one-line description of a block for messages: "block 1.9 (eq 1.9) of brake, TBT".
   static std::string Describe(const Block& block);
 
@@ -101,16 +134,17 @@ class Model {
   friend class Linker;
   std::vector<SignalInfo> signals_;
   std::vector<std::unique_ptr<Block>> blocks_;
-  std::vector<Block*> stateful_;
-  std::vector<Block*> moded_;  // blocks with modes, in order
-  std::vector<Block*> timed_;  // blocks with breakpoints
+  std::vector<const Block*> stateful_;
+  std::vector<const Block*> moded_;  // blocks with modes, in order
+  std::vector<const Block*> timed_;  // blocks with breakpoints
   std::vector<const Block*> rooted_;  // blocks with switching functions
   int num_roots_ = 0;
   std::vector<InstanceInfo> instances_;
-  std::vector<double> y_;
-  std::shared_ptr<const Evaluator> evaluator_;
+  std::vector<double> initial_;  // the initial state, the case's "initial" applied
+  struct EvaluatorSlot;  // the evaluator and its mutex (a Model moves; a mutex does not)
+  std::unique_ptr<EvaluatorSlot> evaluator_;
   int num_states_ = 0;
-  long evaluations_ = 0;
+  int num_modes_ = 0;
 };
 
 }  // namespace skidflow

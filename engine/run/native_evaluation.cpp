@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 #include "engine/core/error.h"
 #include "engine/model/model.h"
@@ -84,7 +85,6 @@ std::string ReadText(const fs::path& path) {
 struct Generated {
   std::string source;
   std::vector<double> constants;
-  std::vector<const double*> modes;
 };
 
 Generated Generate(const Model& model) {
@@ -102,11 +102,10 @@ Generated Generate(const Model& model) {
              "// One statement per block, in the model's evaluation order; numbers in k[], modes in m[].\n" +
              kernels +
              "\nextern \"C\" void skidflow_evaluate(double t, const double* x, double* xdot, double* y,\n"
-             "                                  const double* k, const double* const* m) {\n"
+             "                                  const double* k, const double* m) {\n"
              "  using namespace skidflow;\n  (void)t; (void)x; (void)xdot; (void)k; (void)m;\n" +
              w.body() + "}\n";
   g.constants = w.constants();
-  g.modes = w.modes();
   return g;
 }
 
@@ -116,7 +115,6 @@ std::shared_ptr<const NativeModel> NativeModel::Build(const Model& model) {
   Generated g = Generate(model);
   std::shared_ptr<NativeModel> native(new NativeModel());
   native->constants_ = std::move(g.constants);
-  native->modes_ = std::move(g.modes);
 
   const std::string compiler = Compiler();
   std::string key = compiler;
@@ -130,9 +128,10 @@ std::shared_ptr<const NativeModel> NativeModel::Build(const Model& model) {
     fs::create_directories(dir, ec);
     if (ec) throw std::runtime_error("native evaluation: cannot create the cache directory " +
                                      dir.string() + ": " + ec.message());
-    // Written under a private name and renamed into place, so that runs in parallel never
-    // load a half-written library.
-    const std::string unique = name + "." + std::to_string(getpid());
+    // Written under a private name (of the process and the thread) and renamed into place,
+    // so that runs in parallel never load a half-written library.
+    const std::string unique = name + "." + std::to_string(getpid()) + "." +
+                               std::to_string(std::hash<std::thread::id>{}(std::this_thread::get_id()));
     const fs::path source = dir / (unique + ".cpp"), temporary = dir / (unique + ".so"),
                    log = dir / (unique + ".log");
     std::ofstream(source) << g.source;
@@ -175,26 +174,30 @@ bool SameValue(double a, double b) {
 }
 }  // namespace
 
-void UseNativeEvaluation(Model& model) {
+std::shared_ptr<const NativeModel> BuildCheckedNativeModel(const Model& model) {
   std::shared_ptr<const NativeModel> native = NativeModel::Build(model);
+  RunState interpreted = model.NewRunState(0.0);
+  interpreted.evaluator.reset();
+  RunState compiled = interpreted;
   const std::size_t n = static_cast<std::size_t>(model.num_states()) + 1;
-  std::vector<double> x(n, 0.0), xdot_interpreted(n, 0.0), xdot_native(n, 0.0);
-  model.InitialState(x.data());
-  model.UseEvaluator(nullptr);
-  model.Evaluate(0.0, x.data(), xdot_interpreted.data());
-  std::vector<double> y_interpreted(model.y(), model.y() + model.num_signals());
-  native->Evaluate(0.0, x.data(), xdot_native.data(), model.mutable_y());
-  for (int i = 0; i < model.num_signals(); ++i)
-    if (!SameValue(model.y()[i], y_interpreted[static_cast<std::size_t>(i)]))
-      throw std::runtime_error("native evaluation: " + model.signals()[static_cast<std::size_t>(i)].name +
-                               " is " + FormatNumber(model.y()[i]) + " native but " +
-                               FormatNumber(y_interpreted[static_cast<std::size_t>(i)]) +
-                               " interpreted at the initial state (" + native->library_path() + ")");
+  std::vector<double> xdot_interpreted(n, 0.0), xdot_native(n, 0.0);
+  model.Evaluate(interpreted, 0.0, interpreted.x.data(), xdot_interpreted.data());
+  native->Evaluate(0.0, compiled.x.data(), xdot_native.data(), compiled.y.data(), compiled.modes.data());
+  for (std::size_t i = 0; i < interpreted.y.size(); ++i)
+    if (!SameValue(compiled.y[i], interpreted.y[i]))
+      throw std::runtime_error("native evaluation: " + model.signals()[i].name + " is " +
+                               FormatNumber(compiled.y[i]) + " native but " +
+                               FormatNumber(interpreted.y[i]) + " interpreted at the initial state (" +
+                               native->library_path() + ")");
   for (std::size_t i = 0; i + 1 < n; ++i)
     if (!SameValue(xdot_native[i], xdot_interpreted[i]))
       throw std::runtime_error("native evaluation: the derivative of state " + std::to_string(i) +
                                " differs from the interpreter's at the initial state");
-  model.UseEvaluator(native);
+  return native;
+}
+
+std::shared_ptr<const Evaluator> UseNativeEvaluation(const Model& model) {
+  return model.EvaluatorOr([&] { return BuildCheckedNativeModel(model); });
 }
 
 }  // namespace skidflow

@@ -21,7 +21,7 @@ namespace skidflow {
 class NativeModel : public Evaluator {
  public:
   using Function = void (*)(double t, const double* x, double* xdot, double* y, const double* k,
-                            const double* const* m);
+                            const double* m);
 
   // Writes, compiles (or finds in the cache) and loads the model's code. Throws
   // std::runtime_error with the compiler's messages if it cannot.
@@ -30,8 +30,9 @@ class NativeModel : public Evaluator {
   NativeModel(const NativeModel&) = delete;
   NativeModel& operator=(const NativeModel&) = delete;
 
-  void Evaluate(double t, const double* x, double* xdot, double* y) const override {
-    function_(t, x, xdot, y, constants_.data(), modes_.data());
+  // Reads only what Build set, so runs on several threads may call it at once.
+  void Evaluate(double t, const double* x, double* xdot, double* y, const double* m) const override {
+    function_(t, x, xdot, y, constants_.data(), m);
   }
   const std::string& library_path() const { return library_path_; }
   bool compiled_now() const { return compiled_now_; }  // false if found in the cache
@@ -44,12 +45,14 @@ class NativeModel : public Evaluator {
   void* handle_ = nullptr;
   Function function_ = nullptr;
   std::vector<double> constants_;
-  std::vector<const double*> modes_;
 };
 
-// Builds the native code and makes `model` evaluate through it, after checking that it gives
-// exactly the interpreter's signals and derivatives at the model's initial state. Throws
-// std::runtime_error if it cannot compile or if the two disagree (naming the first signal).
-void UseNativeEvaluation(Model& model);
+// Builds the native code, after checking that it gives exactly the interpreter's signals and
+// derivatives at the model's initial state. Throws std::runtime_error if it cannot compile or
+// if the two disagree (naming the first signal).
+std::shared_ptr<const NativeModel> BuildCheckedNativeModel(const Model& model);
+// The same, made the model's evaluator if it has none (Model::EvaluatorOr), so that every run
+// of the model shares one; returns the model's evaluator.
+std::shared_ptr<const Evaluator> UseNativeEvaluation(const Model& model);
 
 }  // namespace skidflow

@@ -21,7 +21,8 @@ constexpr std::uint64_t kExponentBits = 0x7ff0000000000000ULL, kExponentOne = 1U
 
 class Simulation::System : public OdeSystem {
  public:
-  explicit System(Model& model) : model_(model), pattern_(FindJacobianPattern(model)) {}
+  System(const Model& model, RunState& state)
+      : model_(model), state_(state), pattern_(FindJacobianPattern(model)) {}
   int size() const override { return model_.num_states(); }
   const JacobianPattern* pattern() const override { return &pattern_; }
   int num_roots() const override { return model_.num_roots(); }
@@ -31,7 +32,7 @@ class Simulation::System : public OdeSystem {
     const auto n = static_cast<std::size_t>(model_.num_states());
     scratch_.resize(n + 1);
     Derivative(t, x, scratch_.data());
-    model_.Roots(t, x, g);
+    model_.Roots(state_, t, x, g);
     root_t_ = t;
     root_x_.assign(x, x + n);
     root_point_valid_ = true;
@@ -46,16 +47,17 @@ class Simulation::System : public OdeSystem {
       return;
     }
     root_point_valid_ = false;
-    model_.Evaluate(t, x, xdot);
+    model_.Evaluate(state_, t, x, xdot);
     for (int i = 0; i < n; ++i)
       if (!std::isfinite(xdot[i])) {
-        std::string why = model_.DiagnoseNonFinite(t, x);
+        std::string why = model_.DiagnoseNonFinite(state_, t, x);
         throw SimulationError(t, why.empty() ? "a derivative became non-finite" : why);
       }
   }
 
  private:
-  Model& model_;
+  const Model& model_;
+  RunState& state_;
   JacobianPattern pattern_;
   bool RootPointIs(double t, const double* x) const {
     return root_point_valid_ && t == root_t_ && std::equal(root_x_.begin(), root_x_.end(), x);
@@ -63,10 +65,10 @@ class Simulation::System : public OdeSystem {
   std::vector<double> scratch_;  // the derivative at the last switching-function point
   std::vector<double> root_x_;
   double root_t_ = 0.0;
-  bool root_point_valid_ = false;  // and the model's signals are still those of that point
+  bool root_point_valid_ = false;  // and the run's signals are still those of that point
 };
 
-Simulation::Simulation(Model& model, const RunSettings& run, const RecordSettings& record,
+Simulation::Simulation(const Model& model, const RunSettings& run, const RecordSettings& record,
                        const std::vector<MetricSpec>& metrics)
     : model_(model), run_(run), record_(record) {
   Diagnostics d;
@@ -142,7 +144,7 @@ void Simulation::Record(double t, const double* y, Recording& recording) const {
   recording.rows.push_back(std::move(row));
 }
 
-void Simulation::Check(double t, const double* x, const double* f) {
+void Simulation::Check(RunState& state, double t, const double* x, const double* f) const {
   // A value is non-finite when its 11 exponent bits are all ones: adding one to the exponent
   // field then carries into the top bit, which no finite value reaches. And, add and or on
   // integers: one pass the compiler vectorizes, with no branch per value.
@@ -153,8 +155,8 @@ void Simulation::Check(double t, const double* x, const double* f) {
     return (carried & kTopBit) != 0;
   };
   const int n = model_.num_states();
-  if (!non_finite(x, n) && !non_finite(f, n) && !non_finite(model_.y(), model_.num_signals())) return;
-  std::string why = model_.DiagnoseNonFinite(t, x);
+  if (!non_finite(x, n) && !non_finite(f, n) && !non_finite(state.y.data(), model_.num_signals())) return;
+  std::string why = model_.DiagnoseNonFinite(state, t, x);
   throw SimulationError(t, why.empty() ? "a value became non-finite" : why);
 }
 
@@ -168,20 +170,26 @@ void Simulation::Interpolate(double t, double t0, double t1, double* out) const 
 }
 
 RunResult Simulation::Run() {
+  RunState state = model_.NewRunState(run_.t_start);
+  return Run(state);
+}
+
+RunResult Simulation::Run(RunState& state) {
   RunResult result;
   result.evaluation = "interpreted";
+  state.evaluator.reset();
   if (run_.evaluation == "native") {
+    // The model's, made now by the first run that asks (the others wait for it).
     auto build_start = std::chrono::steady_clock::now();
     try {
-      UseNativeEvaluation(model_);
+      state.evaluator = UseNativeEvaluation(model_);
     } catch (const std::runtime_error& e) {
       throw InputError({Problem{run_.evaluation_where, e.what()}});
     }
     result.native_build_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - build_start).count();
+    result.evaluation = state.evaluator->made_now() ? "native (compiled now)" : "native (cached)";
   }
-  if (model_.evaluates_natively())
-    result.evaluation = model_.native_compiled_now() ? "native (compiled now)" : "native (cached)";
   auto wall_start = std::chrono::steady_clock::now();
   Recording& rec = result.recording;
   rec.names.push_back("t");
@@ -191,35 +199,36 @@ RunResult Simulation::Run() {
     rec.units.push_back(model_.signals()[slot].unit);
   }
   const int n = model_.num_states();
-  System system(model_);
+  System system(model_, state);
   StepperSettings settings{run_.solver, run_.dt, run_.rtol, run_.atol, run_.max_step, run_.linear_solver,
                             run_.rtol_relative_to};
   std::unique_ptr<Stepper> stepper = MakeStepper(settings, n);
 
-  double t = run_.t_start;
-  std::vector<double> x(n), f(n);
+  model_.Start(state, run_.t_start);
+  double& t = state.t;
+  std::vector<double>& x = state.x;
+  std::vector<double> f(n);
   x0_.resize(n); f0_.resize(n); x1_.resize(n); f1_.resize(n); scratch_x_.resize(n); scratch_f_.resize(n);
   std::vector<double> y1(model_.num_signals());
-  model_.InitialState(x.data());
-  model_.ResetModes(t);
   for (const TrimStage& stage : trim_) {
     if (!stage.guesses.empty()) {
-      model_.Evaluate(t, x.data(), f.data());
+      model_.Evaluate(state, t, x.data(), f.data());
       std::vector<double> values;
-      for (const auto& [state, program] : stage.guesses) values.push_back(program.Evaluate(model_.y()));
+      for (const auto& [index, program] : stage.guesses) values.push_back(program.Evaluate(state.y.data()));
       for (std::size_t i = 0; i < values.size(); ++i) x[static_cast<std::size_t>(stage.guesses[i].first)] = values[i];
     }
-    result.trim_iterations += Trim(model_, stage, t, x);
+    result.trim_iterations += Trim(model_, state, stage, t, x);
   }
-  model_.Evaluate(t, x.data(), f.data());
-  if (model_.UpdateModes(t, x.data())) model_.Evaluate(t, x.data(), f.data());
-  Check(t, x.data(), f.data());
-  Record(t, model_.y(), rec);
-  if (metrics_) metrics_->Update(t, model_.y());
+  state.initial = x;
+  model_.Evaluate(state, t, x.data(), f.data());
+  if (model_.UpdateModes(state, t, x.data())) model_.Evaluate(state, t, x.data(), f.data());
+  Check(state, t, x.data(), f.data());
+  Record(t, state.y.data(), rec);
+  if (metrics_) metrics_->Update(t, state.y.data());
   const double interval = record_.interval;
   long next_record = 1;
   result.stop_reason = "end time";
-  if (StopHolds(model_.y())) {
+  if (StopHolds(state.y.data())) {
     result.stop_reason = "stop condition '" + run_.stop + "' holds at the start";
     result.t_final = t;
   }
@@ -229,18 +238,18 @@ RunResult Simulation::Run() {
     f0_ = f;
     const double t0 = t;
     stepper->Step(system, t, x, f, t_limit);
-    Check(t, x.data(), f.data());
+    Check(state, t, x.data(), f.data());
     x1_ = x;
     f1_ = f;
     // The signals at the step's end are kept aside only when an evaluation inside the step
     // (the stop's bisection, a recorded instant) is about to overwrite them.
     bool kept = false;
     auto keep_step_end = [&] {
-      if (!kept) std::copy(model_.y(), model_.y() + model_.num_signals(), y1.begin());
+      if (!kept) std::copy(state.y.begin(), state.y.end(), y1.begin());
       kept = true;
     };
     double t_end_of_step = t;
-    bool stopping = StopHolds(model_.y());
+    bool stopping = StopHolds(state.y.data());
     if (stopping) {
       // Bisect on the interpolant for the first instant the condition holds.
       double lo = t0, hi = t;
@@ -248,9 +257,9 @@ RunResult Simulation::Run() {
         double mid = 0.5 * (lo + hi);
         keep_step_end();
         Interpolate(mid, t0, t, scratch_x_.data());
-        model_.Evaluate(mid, scratch_x_.data(), scratch_f_.data());
+        model_.Evaluate(state, mid, scratch_x_.data(), scratch_f_.data());
         ++result.output_evaluations;
-        (StopHolds(model_.y()) ? hi : lo) = mid;
+        (StopHolds(state.y.data()) ? hi : lo) = mid;
       }
       t_end_of_step = hi;
       result.stop_reason = "stop condition '" + run_.stop + "'";
@@ -261,43 +270,43 @@ RunResult Simulation::Run() {
       if (tr >= t_end_of_step - 1e-9 * interval) break;  // at the step's end: recorded below
       keep_step_end();
       Interpolate(tr, t0, t, scratch_x_.data());
-      model_.Evaluate(tr, scratch_x_.data(), scratch_f_.data());
+      model_.Evaluate(state, tr, scratch_x_.data(), scratch_f_.data());
       ++result.output_evaluations;
-      Record(tr, model_.y(), rec);
+      Record(tr, state.y.data(), rec);
       ++next_record;
     }
     if (stopping) {
       Interpolate(t_end_of_step, t0, t, x.data());
-      model_.Evaluate(t_end_of_step, x.data(), f.data());
+      model_.Evaluate(state, t_end_of_step, x.data(), f.data());
       ++result.output_evaluations;
       t = t_end_of_step;
-      Record(t, model_.y(), rec);
-      if (metrics_) metrics_->Update(t, model_.y());
+      Record(t, state.y.data(), rec);
+      if (metrics_) metrics_->Update(t, state.y.data());
       result.t_final = t;
       break;
     }
     // Modes switch before the step's end is recorded, so a recorded instant shows the values
     // that hold from it on (a step source shows its new value at its switching time).
-    if (kept) std::copy(y1.begin(), y1.end(), model_.mutable_y());
-    if (model_.UpdateModes(t, x.data())) {
+    if (kept) std::copy(y1.begin(), y1.end(), state.y.begin());
+    if (model_.UpdateModes(state, t, x.data())) {
       ++result.mode_changes;
-      model_.Evaluate(t, x.data(), f.data());
+      model_.Evaluate(state, t, x.data(), f.data());
       stepper->Restart();
-      Check(t, x.data(), f.data());
+      Check(state, t, x.data(), f.data());
     }
     bool on_record_time = interval > 0.0 &&
         std::abs(run_.t_start + static_cast<double>(next_record) * interval - t) <= 1e-9 * interval;
     if (interval == 0.0 || on_record_time || t >= run_.t_end) {
-      Record(t, model_.y(), rec);
+      Record(t, state.y.data(), rec);
       if (on_record_time) ++next_record;
     }
-    if (metrics_) metrics_->Update(t, model_.y());
+    if (metrics_) metrics_->Update(t, state.y.data());
     result.t_final = t;
   }
   result.stats = stepper->stats();
-  if (metrics_) result.metrics = metrics_->Finish(t, model_.y(), rec.rows);
+  if (metrics_) result.metrics = metrics_->Finish(t, state.y.data(), rec.rows);
   result.final_state = x;
-  result.final_signals.assign(model_.y(), model_.y() + model_.num_signals());
+  result.final_signals.assign(state.y.begin(), state.y.end());
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;
 }

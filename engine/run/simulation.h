@@ -2,6 +2,9 @@
 // breakpoints, records the chosen signals at an interval independent of the step, and stops
 // at the end time or where the stop condition first holds (located by bisection on the
 // step's interpolant).
+//
+// A Simulation runs a const Model in a RunState of its own, so that several simulations (one
+// per thread) may run one linked model at once.
 #pragma once
 
 #include <memory>
@@ -42,19 +45,26 @@ struct RunResult {
 class Simulation {
  public:
   // Compiles the stop condition and resolves the recorded signals; throws InputError.
-  Simulation(Model& model, const RunSettings& run, const RecordSettings& record,
+  Simulation(const Model& model, const RunSettings& run, const RecordSettings& record,
              const std::vector<MetricSpec>& metrics = {});
+  // Runs from a fresh run state of the model (Model::NewRunState).
   RunResult Run();
+  // Runs from state.initial (which Model::SetInitialValues may have set for this run alone).
+  // Leaves in `state` the run's end (time, states, signals, modes, counters), and in
+  // state.initial the state it started from after the trim. Evaluates natively if the run
+  // settings ask it, through the model's evaluator (UseNativeEvaluation: the first run to
+  // ask makes it), else block by block.
+  RunResult Run(RunState& state);
 
  private:
   class System;
   void Record(double t, const double* y, Recording& recording) const;
-  void Check(double t, const double* x, const double* f);
+  void Check(RunState& state, double t, const double* x, const double* f) const;
   bool StopHolds(const double* y) const { return has_stop_ && stop_.Evaluate(y) != 0.0; }
   // Hermite cubic through (t0, x0, f0) and (t1, x1, f1) at t.
   void Interpolate(double t, double t0, double t1, double* out) const;
 
-  Model& model_;
+  const Model& model_;
   RunSettings run_;
   RecordSettings record_;
   std::vector<int> record_slots_;

@@ -37,12 +37,12 @@ TrimProblem ResolveTrim(const Model& model, const std::vector<std::string>& vary
   return p;
 }
 
-int Trim(Model& model, const TrimProblem& problem, double t, std::vector<double>& x) {
+int Trim(const Model& model, RunState& state, const TrimProblem& problem, double t, std::vector<double>& x) {
   const int n = static_cast<int>(problem.vary.size());
   const int size = model.num_states();
   std::vector<double> xdot(static_cast<std::size_t>(size));
-  auto residual = [&](const std::vector<double>& state, Eigen::VectorXd& r) {
-    model.Evaluate(t, state.data(), xdot.data());
+  auto residual = [&](const std::vector<double>& point, Eigen::VectorXd& r) {
+    model.Evaluate(state, t, point.data(), xdot.data());
     for (int i = 0; i < n; ++i) r(i) = xdot[static_cast<std::size_t>(problem.zero[i])];
   };
   Eigen::VectorXd r(n), r2(n);

@@ -21,8 +21,9 @@ struct TrimProblem {
 TrimProblem ResolveTrim(const Model& model, const std::vector<std::string>& vary,
                         const std::vector<std::string>& zero, const Location& where);
 
-// Solves in place from `x`; returns the number of Newton iterations. Throws SimulationError
-// with the residuals if it does not converge.
-int Trim(Model& model, const TrimProblem& problem, double t, std::vector<double>& x);
+// Solves in place from `x`, evaluating with the run's modes (its signals are overwritten);
+// returns the number of Newton iterations. Throws SimulationError with the residuals if it
+// does not converge.
+int Trim(const Model& model, RunState& state, const TrimProblem& problem, double t, std::vector<double>& x);
 
 }  // namespace skidflow

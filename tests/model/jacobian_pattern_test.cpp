@@ -25,15 +25,16 @@ void RequirePatternHoldsAndGroupsPartition(Model& model) {
   const int n = model.num_states();
   JacobianPattern p = FindJacobianPattern(model);
   REQUIRE(p.size == n);
-  std::vector<double> x(static_cast<std::size_t>(n) + 1, 0.0), f(x.size()), g(x.size());
-  model.InitialState(x.data());
-  model.ResetModes(0.0);
+  RunState state = model.NewRunState(0.0);
+  std::vector<double> x = state.x;
+  x.push_back(0.0);
+  std::vector<double> f(x.size()), g(x.size());
   for (int i = 0; i < n; ++i) x[i] += 0.01 * std::cos(1.0 + i);  // away from special points
-  model.Evaluate(0.0, x.data(), f.data());
+  model.Evaluate(state, 0.0, x.data(), f.data());
   for (int j = 0; j < n; ++j) {
     std::vector<double> xp = x;
     xp[j] += 1e-3 * (1.0 + std::abs(x[j]));
-    model.Evaluate(0.0, xp.data(), g.data());
+    model.Evaluate(state, 0.0, xp.data(), g.data());
     for (int i = 0; i < n; ++i) {
       if (InColumn(p, i, j)) continue;
       INFO("derivative " << i << " changes with state " << j << " outside the pattern");

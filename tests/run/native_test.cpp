@@ -21,14 +21,15 @@ bool Same(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)
 
 // Evaluates the model both ways at its initial state and at perturbed states (with the modes
 // the interpreter's UpdateModes gives there) and requires equal signals and derivatives.
-void RequireNativeEqualsInterpreted(Model& model) {
+void RequireNativeEqualsInterpreted(const Model& model) {
   const int n = model.num_states();
-  std::vector<double> x0(static_cast<std::size_t>(n) + 1, 0.0);
-  model.InitialState(x0.data());
-  model.ResetModes(0.0);
+  RunState state = model.NewRunState(0.0);
+  state.evaluator.reset();
+  std::vector<double> x0 = state.x;
+  x0.push_back(0.0);
   // Open inputs (nothing produces them) hold the same test values on both sides.
   for (int i = 0; i < model.num_signals(); ++i)
-    if (model.signals()[static_cast<std::size_t>(i)].producer < 0) model.mutable_y()[i] = 1.0 + 0.37 * i;
+    if (model.signals()[static_cast<std::size_t>(i)].producer < 0) state.y[i] = 1.0 + 0.37 * i;
   std::shared_ptr<const NativeModel> native = NativeModel::Build(model);
   for (int trial = 0; trial < 4; ++trial) {
     std::vector<double> x = x0;
@@ -36,17 +37,16 @@ void RequireNativeEqualsInterpreted(Model& model) {
       x[i] = x0[i] * (1.0 + 0.05 * trial * std::sin(1.0 + i)) + 0.01 * trial * std::cos(2.0 + i);
     const double t = 0.013 * trial;
     std::vector<double> f_interpreted(x.size(), 0.0), f_native(x.size(), 0.0);
-    model.UseEvaluator(nullptr);
-    model.Evaluate(t, x.data(), f_interpreted.data());
+    model.Evaluate(state, t, x.data(), f_interpreted.data());
     if (trial > 1) {  // switch modes where the state now says so, then evaluate again
-      model.UpdateModes(t, x.data());
-      model.Evaluate(t, x.data(), f_interpreted.data());
+      model.UpdateModes(state, t, x.data());
+      model.Evaluate(state, t, x.data(), f_interpreted.data());
     }
-    std::vector<double> y(model.y(), model.y() + model.num_signals());
-    native->Evaluate(t, x.data(), f_native.data(), model.mutable_y());
+    std::vector<double> y = state.y;
+    native->Evaluate(t, x.data(), f_native.data(), state.y.data(), state.modes.data());
     for (int i = 0; i < model.num_signals(); ++i) {
       INFO("trial " << trial << ", signal " << model.signals()[static_cast<std::size_t>(i)].name);
-      REQUIRE(Same(model.y()[i], y[static_cast<std::size_t>(i)]));
+      REQUIRE(Same(state.y[i], y[static_cast<std::size_t>(i)]));
     }
     for (int i = 0; i < n; ++i) {
       INFO("trial " << trial << ", state " << i);

@@ -43,11 +43,11 @@ std::string ChainBlocks(int stages) {
 void BM_ChainEvaluation(benchmark::State& state) {
   const int stages = static_cast<int>(state.range(0));
   Model model = Link(SingleDiagramCase(WriteDiagram("chain" + std::to_string(stages), ChainBlocks(stages))));
-  std::vector<double> x(model.num_states()), xdot(model.num_states());
-  model.InitialState(x.data());
+  RunState run = model.NewRunState();
+  std::vector<double> x = run.x, xdot(model.num_states());
   double t = 0.0;
   for (auto _ : state) {
-    model.Evaluate(t, x.data(), xdot.data());
+    model.Evaluate(run, t, x.data(), xdot.data());
     benchmark::DoNotOptimize(xdot.data());
     t += 1e-9;
   }
@@ -68,10 +68,11 @@ void BM_BlockType(benchmark::State& state, const std::string& type, const std::s
   Model model = Link(SingleDiagramCase(WriteDiagram(type, blocks, R"({"name": "U", "unit": "in"})")),
                      LinkOptions{true, {}});
   std::vector<double> x(model.num_states() + 1), xdot(model.num_states() + 1);
-  model.mutable_y()[model.FindSignal("U")] = 0.3;
+  RunState run = model.NewRunState();
+  run.y[model.FindSignal("U")] = 0.3;
   for (auto _ : state) {
-    model.Evaluate(0.0, x.data(), xdot.data());
-    benchmark::DoNotOptimize(model.y());
+    model.Evaluate(run, 0.0, x.data(), xdot.data());
+    benchmark::DoNotOptimize(run.y.data());
   }
   state.counters["ns_per_block"] = benchmark::Counter(64.0 * static_cast<double>(state.iterations()),
                                                       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);

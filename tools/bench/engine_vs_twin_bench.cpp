@@ -26,12 +26,13 @@ const std::string kRoot = SKIDFLOW_SOURCE_DIR;
 
 class ModelSystem : public OdeSystem {
  public:
-  explicit ModelSystem(Model& m) : m_(m) {}
+  ModelSystem(const Model& m, RunState& run) : m_(m), run_(run) {}
   int size() const override { return m_.num_states(); }
-  void Derivative(double t, const double* x, double* xdot) override { m_.Evaluate(t, x, xdot); }
+  void Derivative(double t, const double* x, double* xdot) override { m_.Evaluate(run_, t, x, xdot); }
 
  private:
-  Model& m_;
+  const Model& m_;
+  RunState& run_;
 };
 
 // state.range(0): 1 for native evaluation, 0 for interpreted.
@@ -44,11 +45,10 @@ void DerivativeOfCase(benchmark::State& state, const std::string& case_file, dou
   Case c = LoadCase(kRoot + case_file);
   Model model = Link(c);
   UseEvaluation(model, state);
-  std::vector<double> x(model.num_states()), xdot(model.num_states());
-  model.InitialState(x.data());
-  model.ResetModes(0.0);
+  RunState run = model.NewRunState(0.0);
+  std::vector<double> x = run.x, xdot(model.num_states());
   for (auto _ : state) {
-    model.Evaluate(t, x.data(), xdot.data());
+    model.Evaluate(run, t, x.data(), xdot.data());
     benchmark::DoNotOptimize(xdot.data());
   }
   state.counters["blocks"] = static_cast<double>(model.blocks().size());
@@ -83,11 +83,11 @@ void BM_EngineRk4Run_BrakeLine(benchmark::State& state) {
   Case c = LoadCase(kRoot + "/cases/examples/brake_line_c.json");
   Model model = Link(c);
   UseEvaluation(model, state);
-  ModelSystem system(model);
+  RunState run = model.NewRunState(0.0);
+  ModelSystem system(model, run);
   for (auto _ : state) {
-    std::vector<double> x(model.num_states());
-    model.InitialState(x.data());
-    model.ResetModes(0.0);
+    model.Start(run, 0.0);
+    std::vector<double> x = run.x;
     Rk4Run(system, x, 0.05, 2e-6);
     benchmark::DoNotOptimize(x.data());
   }

@@ -46,16 +46,16 @@ Block F111NewtonMatrix() {
   Model model = Link(c);
   const JacobianPattern pattern = FindJacobianPattern(model);
   const int n = model.num_states();
-  std::vector<double> x(n), f(n), fp(n);
-  model.InitialState(x.data());
-  model.Evaluate(0.0, x.data(), f.data());
+  RunState run = model.NewRunState();
+  std::vector<double> x = run.x, f(n), fp(n);
+  model.Evaluate(run, 0.0, x.data(), f.data());
   Block out{n, {}};
   const double gamma = 1e-4;
   for (int j = 0; j < n; ++j) {
     std::vector<double> xp = x;
     const double h = 1e-7 * std::max(1.0, std::abs(x[j]));
     xp[j] += h;
-    model.Evaluate(0.0, xp.data(), fp.data());
+    model.Evaluate(run, 0.0, xp.data(), fp.data());
     for (int i : pattern.rows_of_column[j]) out.entries.push_back({i, j, (i == j ? 1.0 : 0.0) - gamma * (fp[i] - f[i]) / h});
   }
   return out;
