@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "engine/model/instance_scope.h"
+#include "engine/spec/case.h"
 
 namespace skidflow {
 

@@ -16,9 +16,10 @@
 #include "engine/core/units.h"
 #include "engine/expr/expression.h"
 #include "engine/model/run_state.h"
-#include "engine/spec/case.h"
 
 namespace skidflow {
+
+struct ValueOverride;  // engine/spec/case.h
 
 // Another way to compute what the blocks compute: Model::Evaluate calls it in place of the
 // blocks one by one (engine/run/native_evaluation.h implements it with compiled code).
