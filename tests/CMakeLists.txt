@@ -27,6 +27,8 @@ add_executable(skidflow_tests
   run/native_test.cpp
   run/linearize_test.cpp
   model/jacobian_pattern_test.cpp
+  model/run_state_test.cpp
+  run/parallel_runs_test.cpp
   solvers/sundials_kernels_test.cpp
   solvers/small_lu_test.cpp
   diagrams/brake_test.cpp

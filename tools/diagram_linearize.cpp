@@ -121,11 +121,11 @@ int main(int argc, char** argv) {
       run.stop.clear();
     }
     Simulation simulation(model, run, record);
-    RunResult reached = simulation.Run();
+    RunState state = model.NewRunState(run.t_start);
+    RunResult reached = simulation.Run(state);
     if (!std::isnan(at) && reached.t_final < at)
       throw SimulationError(reached.t_final, "the run stopped before --at " + FormatNumber(at) + " s");
-    model.UseEvaluator(nullptr);
-    LinearModel lin = Linearize(model, reached.t_final, reached.final_state, inputs, outputs);
+    LinearModel lin = Linearize(model, state, reached.t_final, reached.final_state, inputs, outputs);
     std::vector<Mode> modes = Modes(lin);
     int moded = 0;
     for (const auto& b : model.blocks()) moded += b->has_modes() ? 1 : 0;

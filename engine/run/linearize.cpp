@@ -13,10 +13,10 @@ namespace {
 // adds `delta` to signal `slot` right after its producer writes it, so that every reader sees
 // the perturbed value. An open input (no producer) holds its value between evaluations, so
 // it is set to `open_value + delta` before anything reads it.
-void EvaluatePerturbed(Model& model, double t, const double* x, double* xdot, int slot, double delta,
-                       double open_value = 0.0) {
-  double* y = model.mutable_y();
-  EvalContext c{t, x, xdot, y};
+void EvaluatePerturbed(const Model& model, RunState& state, double t, const double* x, double* xdot, int slot,
+                       double delta, double open_value = 0.0) {
+  double* y = state.y.data();
+  EvalContext c{t, x, xdot, y, state.modes.data()};
   const SignalInfo* perturbed = slot >= 0 ? &model.signals()[static_cast<std::size_t>(slot)] : nullptr;
   if (perturbed && perturbed->producer < 0) y[slot] = open_value + delta;
   for (const auto& b : model.blocks()) {
@@ -34,7 +34,7 @@ double Step(double value, double scale) {
 
 }  // namespace
 
-LinearModel Linearize(Model& model, double t, const std::vector<double>& x,
+LinearModel Linearize(const Model& model, RunState& state, double t, const std::vector<double>& x,
                       const std::vector<std::string>& inputs, const std::vector<std::string>& outputs,
                       const std::vector<double>& scale) {
   const int n = model.num_states();
@@ -46,8 +46,8 @@ LinearModel Linearize(Model& model, double t, const std::vector<double>& x,
   std::vector<double> xdot(static_cast<std::size_t>(n) + 1, 0.0);
   // The point itself, with the model's evaluator bypassed: the perturbed evaluations below
   // must compute exactly what this one computes.
-  EvaluatePerturbed(model, t, x.data(), xdot.data(), -1, 0.0);
-  const std::vector<double> y0(model.y(), model.y() + model.num_signals());
+  EvaluatePerturbed(model, state, t, x.data(), xdot.data(), -1, 0.0);
+  const std::vector<double> y0 = state.y;
   for (const auto& b : model.blocks())
     for (int k = 0; k < b->num_states(); ++k) {
       LinearSignal s;
@@ -100,9 +100,9 @@ LinearModel Linearize(Model& model, double t, const std::vector<double>& x,
   std::vector<double> yp(y0.size()), ym(y0.size());
   auto difference = [&](auto perturb, double h, Eigen::MatrixXd& to_state, Eigen::MatrixXd& to_output, int column) {
     perturb(+h, fp);
-    std::copy(model.y(), model.y() + model.num_signals(), yp.begin());
+    std::copy(state.y.begin(), state.y.end(), yp.begin());
     perturb(-h, fm);
-    std::copy(model.y(), model.y() + model.num_signals(), ym.begin());
+    std::copy(state.y.begin(), state.y.end(), ym.begin());
     for (int i = 0; i < n; ++i) to_state(i, column) = (fp[static_cast<std::size_t>(i)] - fm[static_cast<std::size_t>(i)]) / (2 * h);
     for (int o = 0; o < p; ++o) {
       const std::size_t slot = static_cast<std::size_t>(lin.outputs[static_cast<std::size_t>(o)].slot);
@@ -114,20 +114,20 @@ LinearModel Linearize(Model& model, double t, const std::vector<double>& x,
     difference(
         [&](double delta, std::vector<double>& f) {
           xp[static_cast<std::size_t>(j)] = x[static_cast<std::size_t>(j)] + delta;
-          EvaluatePerturbed(model, t, xp.data(), f.data(), -1, 0.0);
+          EvaluatePerturbed(model, state, t, xp.data(), f.data(), -1, 0.0);
           xp[static_cast<std::size_t>(j)] = x[static_cast<std::size_t>(j)];
         },
         h, lin.A, lin.C, j);
   }
   for (int k = 0; k < m; ++k) {
     const LinearSignal& u = lin.inputs[static_cast<std::size_t>(k)];
-    difference([&](double delta, std::vector<double>& f) { EvaluatePerturbed(model, t, x.data(), f.data(), u.slot, delta, u.value); },
+    difference([&](double delta, std::vector<double>& f) { EvaluatePerturbed(model, state, t, x.data(), f.data(), u.slot, delta, u.value); },
                u.step, lin.B, lin.D, k);
   }
   // Leave the signals as they are at the point (open inputs at their values there).
   for (const LinearSignal& u : lin.inputs)
-    if (model.signals()[static_cast<std::size_t>(u.slot)].producer < 0) model.mutable_y()[u.slot] = u.value;
-  EvaluatePerturbed(model, t, x.data(), xdot.data(), -1, 0.0);
+    if (model.signals()[static_cast<std::size_t>(u.slot)].producer < 0) state.y[static_cast<std::size_t>(u.slot)] = u.value;
+  EvaluatePerturbed(model, state, t, x.data(), xdot.data(), -1, 0.0);
   return lin;
 }
 

@@ -18,6 +18,7 @@
 
 #include "engine/core/units.h"
 #include "engine/model/model.h"
+#include "engine/model/run_state.h"
 
 namespace skidflow {
 
@@ -36,11 +37,12 @@ struct LinearModel {
   Eigen::MatrixXd A, B, C, D;  // internal units
 };
 
-// Linearizes `model` about (t, x) with its present modes. `inputs` and `outputs` are global
-// signal names; `scale` (may be empty) gives each state's magnitude scale for the steps.
-// Throws InputError naming any unknown signal. The model's signals are left as they are
-// at the point.
-LinearModel Linearize(Model& model, double t, const std::vector<double>& x,
+// Linearizes `model` about (t, x) with the modes of `state` (a run's, as it left them, or a
+// new one's). `inputs` and `outputs` are global signal names; `scale` (may be empty) gives each
+// state's magnitude scale for the steps. Throws InputError naming any unknown signal. The
+// state's signals are left as they are at the point; open inputs keep the values they have in
+// it.
+LinearModel Linearize(const Model& model, RunState& state, double t, const std::vector<double>& x,
                       const std::vector<std::string>& inputs, const std::vector<std::string>& outputs,
                       const std::vector<double>& scale = {});
 

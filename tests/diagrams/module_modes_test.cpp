@@ -46,7 +46,8 @@ Mode LowestLineMode(const std::string& diagram_path) {
   Model model = Link(LoadCase(case_path), options);
   std::vector<double> x(static_cast<std::size_t>(model.num_states()), 0.0);
   model.InitialState(x.data());
-  LinearModel lin = Linearize(model, 0.0, x, {}, {});
+  RunState state = model.NewRunState(0.0);
+  LinearModel lin = Linearize(model, state, 0.0, x, {}, {});
   for (const Mode& m : Modes(lin))
     if (m.oscillatory) return m;
   FAIL("no oscillatory mode");
@@ -93,15 +94,16 @@ TEST_CASE("the brake's axial mode is the disc stack and return spring on the lum
   // natural frequency sqrt((CB1 + CBR)/WBB) = sqrt(625,850/(138/386.09)) = 1323 rad/s; the
   // report gives 1315 rad/s for the stack alone, sqrt(CB1/WBB).
   Model model = LinkDiagramFile("diagrams/brake.json");
-  model.mutable_y()[model.FindSignal("PB")] = 1000.0;
-  model.mutable_y()[model.FindSignal("WB")] = 0.0;
+  RunState state = model.NewRunState(0.0);
+  state.y[static_cast<std::size_t>(model.FindSignal("PB"))] = 1000.0;
+  state.y[static_cast<std::size_t>(model.FindSignal("WB"))] = 0.0;
   std::vector<double> x(static_cast<std::size_t>(model.num_states()), 0.0);
   const double sb1 = 1.55 / 13.3, vfs = 17.0;
   for (const auto& b : model.blocks()) {
     if (b->info().output == "XP") x[static_cast<std::size_t>(b->state_index())] = sb1 + 0.01;
     if (b->info().output == "XPD") x[static_cast<std::size_t>(b->state_index())] = 2 * vfs;
   }
-  LinearModel lin = Linearize(model, 0.0, x, {}, {});
+  LinearModel lin = Linearize(model, state, 0.0, x, {}, {});
   std::vector<Mode> modes = Modes(lin);
   REQUIRE(modes.size() == 1);
   const double wbb = 138.0 / 386.08858;

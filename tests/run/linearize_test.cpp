@@ -32,7 +32,8 @@ std::vector<double> InitialStateOf(const Model& model) {
 
 LinearModel SpringMassDamper(const std::vector<std::string>& inputs, const std::vector<std::string>& outputs) {
   static Model model = LinkDiagramFile("diagrams/examples/spring_mass_damper.json");
-  return Linearize(model, 0.0, InitialStateOf(model), inputs, outputs);
+  RunState state = model.NewRunState(0.0);
+  return Linearize(model, state, 0.0, InitialStateOf(model), inputs, outputs);
 }
 
 // Two equal masses in a chain: ground -k- m1 -k- m2, undamped. Its natural frequencies are
@@ -68,7 +69,8 @@ TEST_CASE("the spring-mass-damper's eigenvalues are -zeta*wn +- j*wn*sqrt(1 - ze
 
 TEST_CASE("a two-mass chain's eigenvalues are the analytic ones", "[linearize]") {
   Model model = LinkDiagramText(kChain);
-  LinearModel lin = Linearize(model, 0.0, InitialStateOf(model), {}, {});
+  RunState state = model.NewRunState(0.0);
+  LinearModel lin = Linearize(model, state, 0.0, InitialStateOf(model), {}, {});
   std::vector<Mode> modes = Modes(lin);
   REQUIRE(modes.size() == 2);
   const double low = std::sqrt(kChainK / kChainM * (3 - std::sqrt(5.0)) / 2);
@@ -118,7 +120,8 @@ TEST_CASE("states nothing reads are left out of the modes", "[linearize]") {
   json.insert(json.rfind(']'), R"(, {"id": "e", "type": "integrator", "out": "E", "unit": "lbf*in", "in": "P", "initial": 0},
      {"id": "p", "type": "function", "out": "P", "unit": "lbf*in/s", "expr": "M*V2*V2*1[1/s]"})");
   Model model = LinkDiagramText(json);
-  LinearModel lin = Linearize(model, 0.0, InitialStateOf(model), {}, {});
+  RunState state = model.NewRunState(0.0);
+  LinearModel lin = Linearize(model, state, 0.0, InitialStateOf(model), {}, {});
   std::vector<int> accumulators = AccumulatorStates(lin);
   REQUIRE(accumulators.size() == 1);
   CHECK(lin.states[static_cast<std::size_t>(accumulators[0])].name == "E");
@@ -147,7 +150,8 @@ TEST_CASE("lightly damped modes of different modules close in frequency are flag
 TEST_CASE("an unknown input or output signal is refused by name", "[linearize][bad-input]") {
   Model model = LinkDiagramFile("diagrams/examples/spring_mass_damper.json");
   std::vector<double> x(static_cast<std::size_t>(model.num_states()), 0.0);
-  REQUIRE_THROWS_WITH(Linearize(model, 0.0, x, {"FF"}, {"Y"}),
+  RunState state = model.NewRunState(0.0);
+  REQUIRE_THROWS_WITH(Linearize(model, state, 0.0, x, {"FF"}, {"Y"}),
                       Contains("--input FF: no signal 'FF' in the case") && Contains("--output Y: no signal 'Y' in the case"));
 }
 

@@ -24,11 +24,11 @@ void BM_LinearizeF111(benchmark::State& state) {
   run.stop.clear();
   RecordSettings record;
   record.signals = {"VF"};
-  RunResult reached = Simulation(model, run, record).Run();
-  model.UseEvaluator(nullptr);
+  RunState reached_state = model.NewRunState(run.t_start);
+  RunResult reached = Simulation(model, run, record).Run(reached_state);
   const bool with_modes = state.range(0) == 1;
   for (auto _ : state) {
-    LinearModel lin = Linearize(model, reached.t_final, reached.final_state, {"PB"}, {"TBT"});
+    LinearModel lin = Linearize(model, reached_state, reached.t_final, reached.final_state, {"PB"}, {"TBT"});
     if (with_modes) benchmark::DoNotOptimize(Modes(lin));
     benchmark::DoNotOptimize(lin.A.data());
   }
