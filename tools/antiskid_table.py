@@ -1,0 +1,167 @@
+#!/usr/bin/env python3
+"""Antiskid analysis: the F-111 flywheel controllers on the runway surfaces, as one table.
+
+Runs each case of cases/f111_flywheel_<controller>.json with --set runway.SURFACE=<code> and
+prints, per stop: whether it stopped, distance, the longest lock above the cut-off speed,
+friction-work efficiency (the case's EFF metric), distance-equivalent efficiency, releases,
+cycling frequency, peak brake pressure and peak drag load.
+
+Distance-equivalent efficiency (14 CFR 25.109's measure, issue 15): the constant fraction eta
+of the runway's peak friction MUPK*FNM that, with every other force on the airplane as in the
+run (aerodynamic drag, thrust), gives the run's stopping distance. Eq 3a.13 gives the airplane's
+deceleration per braked gear, A = (FDRAG + FO)/M with M = WAT/NBG; FO = M*A - FDRAG is taken from
+the run at each speed, and D(eta) = integral of V dV / (A + (eta*MUPK*FNM - FDRAG)/M), solved
+for D(eta) = D by bisection.
+
+Usage: tools/antiskid_table.py [--runner build/diagram_run] [--controllers a,b] [--surfaces dry,wet]
+       [--json out.json] [--t-end 150]
+"""
+import argparse
+import csv
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+SURFACES = {"dry": 1, "wet": 2, "flooded": 3, "snow": 4, "ice": 5}
+CONTROLLERS = ["no_antiskid", "on_off_mechanical", "on_off_electrical", "modulated"]
+G0 = 386.08858  # in/s^2
+KT = 1852.0 / 0.0254 / 3600.0  # in/s per kt
+# Eq 3a.13's mass per braked gear: WAT = 60,000 lbm over NBG = 2 gears (diagrams/airplane_flywheel.json).
+MASS_PER_GEAR = 60000.0 / G0 / 2.0  # lbf*s^2/in
+# A lock counts above this ground speed: above both controllers' active speeds (VACT 20.4 and 23.2 kt).
+LOCK_CHECK_KT = 25.0
+LOCK_SLIP = 0.9
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    names = [h.split(" [")[0] for h in rows[0]]
+    cols = {n: [] for n in names}
+    for row in rows[1:]:
+        for n, v in zip(names, row):
+            cols[n].append(float(v))
+    return cols
+
+
+def longest_lock(c):
+    """The longest time with slip above LOCK_SLIP while the ground speed is above LOCK_CHECK_KT, s."""
+    best = 0.0
+    start = None
+    for t, sr, vf in zip(c["t"], c["SR"], c["VF"]):
+        locked = sr > LOCK_SLIP and vf > LOCK_CHECK_KT * KT
+        if locked and start is None:
+            start = t
+        if not locked and start is not None:
+            best = max(best, t - start)
+            start = None
+    if start is not None:
+        best = max(best, c["t"][-1] - start)
+    return best
+
+
+def distance_equivalent_efficiency(c):
+    t, vf, fdrag, avail = c["t"], c["VF"], c["FDRAG"], [m * f for m, f in zip(c["MUPK"], c["FNM"])]
+    steps = []
+    for i in range(1, len(t)):
+        dv = vf[i - 1] - vf[i]
+        dt = t[i] - t[i - 1]
+        if dv <= 0 or dt <= 0:
+            continue
+        a = dv / dt
+        fd = 0.5 * (fdrag[i] + fdrag[i - 1])
+        fa = 0.5 * (avail[i] + avail[i - 1])
+        steps.append((0.5 * (vf[i] + vf[i - 1]) * dv, a - fd / MASS_PER_GEAR, fa / MASS_PER_GEAR))
+    distance = c["XF"][-1] - c["XF"][0]
+
+    def dist(eta):
+        total = 0.0
+        for vdv, other, avail_a in steps:
+            a = other + eta * avail_a
+            if a <= 0:
+                return float("inf")
+            total += vdv / a
+        return total
+
+    lo, hi = 0.0, 2.0
+    if dist(hi) > distance:
+        return float("nan")
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        if dist(mid) > distance:
+            lo = mid
+        else:
+            hi = mid
+    return 0.5 * (lo + hi)
+
+
+def run(runner, controller, surface, out_csv, out_summary, extra=()):
+    case = os.path.join("cases", f"f111_flywheel_{controller}.json")
+    cmd = [runner, case, "--set", f"runway.SURFACE={SURFACES[surface]}", "--out", out_csv,
+           "--summary", out_summary, *extra]
+    proc = subprocess.run(cmd, capture_output=True, text=True)
+    if proc.returncode != 0 and not os.path.exists(out_summary):
+        sys.exit(f"{' '.join(cmd)} failed (exit {proc.returncode}):\n{proc.stderr}")
+    with open(out_summary) as f:
+        summary = json.load(f)
+    return summary, read_csv(out_csv)
+
+
+def analyse(summary, c, t_end):
+    m = summary["metrics"]
+    value = lambda k: m[k]["value"] if k in m else float("nan")
+    stopped = summary["stop_reason"].startswith("stop condition")
+    return {
+        "stopped": stopped,
+        "distance_ft": (c["XF"][-1] - c["XF"][0]) / 12.0,
+        "v_end_kt": c["VF"][-1] / KT,
+        "t_s": c["t"][-1],
+        "longest_lock_s": longest_lock(c),
+        "eff": value("EFF"),
+        "eff_distance": distance_equivalent_efficiency(c) if stopped else float("nan"),
+        "releases": value("CYCLES"),
+        "cycling_hz": value("CYCFREQ"),
+        "peak_pb_psi": max(c["PB"]),
+        "peak_drag_lbf": max(c["FDRAG"]),
+    }
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("--runner", default="build/diagram_run")
+    p.add_argument("--controllers", default=",".join(CONTROLLERS))
+    p.add_argument("--surfaces", default=",".join(SURFACES))
+    p.add_argument("--json", help="write the table as JSON to this file")
+    p.add_argument("--t-end", default="150", help="the run's end time, s (default 150: the cases' 60 s cannot see a stop on flooded or ice, "
+                   "where the mains' best friction of 0.18 on ice, NASA TR R-20, with 88.5 %% of the weight gives under 0.16 g, 45 s from 140 kt)")
+    args = p.parse_args()
+    controllers = args.controllers.split(",")
+    surfaces = args.surfaces.split(",")
+    for name, allowed, what in ((controllers, CONTROLLERS, "--controllers"), (surfaces, SURFACES, "--surfaces")):
+        bad = [n for n in name if n not in allowed]
+        if bad:
+            sys.exit(f"{what}: {', '.join(bad)} not one of {', '.join(allowed)}")
+    results = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        for s in surfaces:
+            for k in controllers:
+                csv_path, sum_path = os.path.join(tmp, f"{k}_{s}.csv"), os.path.join(tmp, f"{k}_{s}.json")
+                summary, c = run(args.runner, k, s, csv_path, sum_path, ("--t-end", args.t_end))
+                results[f"{k}:{s}"] = analyse(summary, c, None)
+    head = f"{'surface':8} {'controller':18} {'stop':>4} {'dist ft':>8} {'v_end kt':>8} {'lock s':>6} {'eff':>5} {'eff_d':>5} {'rel':>5} {'Hz':>5} {'PBmax':>6} {'Fdrag':>6}"
+    print(head)
+    for s in surfaces:
+        for k in controllers:
+            r = results[f"{k}:{s}"]
+            print(f"{s:8} {k:18} {'yes' if r['stopped'] else 'NO':>4} {r['distance_ft']:8.0f} {r['v_end_kt']:8.1f} "
+                  f"{r['longest_lock_s']:6.2f} {r['eff']:5.2f} {r['eff_distance']:5.2f} {r['releases']:5.0f} "
+                  f"{r['cycling_hz']:5.2f} {r['peak_pb_psi']:6.0f} {r['peak_drag_lbf']:6.0f}")
+    if args.json:
+        with open(args.json, "w") as f:
+            json.dump(results, f, indent=1)
+
+
+if __name__ == "__main__":
+    main()
