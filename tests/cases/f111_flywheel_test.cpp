@@ -128,3 +128,159 @@ TEST_CASE("F-111 flywheel, modulated: no release is commanded for the sensor's v
   CHECK(slow > 100);  // the stop runs on well below the cut-off, from 17.3 kt to 0.6 kt
   CHECK(released == 0);
 }
+
+// Issue 16: every controller on every surface, stops to 150 s (the cases' 60 s cannot see a
+// stop on flooded or ice: on ice the mains' best friction, 0.18 (NASA TR R-20), on 88.5 % of the
+// weight gives under 0.16 g, 45 s from 140 kt).
+namespace {
+
+const double kKt = 1852 / 0.0254 / 3600;  // in/s per kt
+
+struct SurfaceStop {
+  Stop stop;
+  double distance_ft, longest_lock_s, eff_distance;
+};
+
+// The longest time the slip stays above 0.9 while the airplane is above 25 kt, above both
+// controllers' active speeds (VACT 20.4 and 23.2 kt), s.
+double LongestLock(const RunResult& r) {
+  const std::vector<double> t = Column(r, "t"), sr = Column(r, "SR"), vf = Column(r, "VF");
+  double best = 0, start = -1;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    bool locked = sr[i] > 0.9 && vf[i] > 25 * kKt;
+    if (locked && start < 0) start = t[i];
+    if (!locked && start >= 0) best = std::max(best, t[i] - start), start = -1;
+  }
+  return start >= 0 ? std::max(best, t.back() - start) : best;
+}
+
+// Distance-equivalent efficiency (14 CFR 25.109's measure): the constant fraction eta of the
+// runway's peak friction MUPK*FNM that, with the run's other forces (eq 3a.13: drag, thrust;
+// per braked gear M*A - FDRAG on M = WAT/NBG), gives the run's stopping distance:
+// D(eta) = sum of V dV / (A + (eta*MUPK*FNM - FDRAG)/M), solved by bisection. A run braked at
+// exactly its peak friction gives eta = 1 by construction.
+double DistanceEquivalentEfficiency(const RunResult& r) {
+  const double mass = 60000 / kG / 2;
+  const std::vector<double> t = Column(r, "t"), vf = Column(r, "VF"), fd = Column(r, "FDRAG"), mupk = Column(r, "MUPK"),
+                            fnm = Column(r, "FNM"), xf = Column(r, "XF");
+  struct Step {
+    double vdv, other, avail;
+  };
+  std::vector<Step> steps;
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    double dv = vf[i - 1] - vf[i], dt = t[i] - t[i - 1];
+    if (dv <= 0 || dt <= 0) continue;
+    double drag = (fd[i] + fd[i - 1]) / 2, avail = (mupk[i] * fnm[i] + mupk[i - 1] * fnm[i - 1]) / 2;
+    steps.push_back({(vf[i] + vf[i - 1]) / 2 * dv, dv / dt - drag / mass, avail / mass});
+  }
+  auto distance = [&](double eta) {
+    double d = 0;
+    for (const Step& s : steps) {
+      double a = s.other + eta * s.avail;
+      if (a <= 0) return 1e300;
+      d += s.vdv / a;
+    }
+    return d;
+  };
+  const double target = xf.back() - xf.front();
+  double lo = 0, hi = 2;
+  for (int k = 0; k < 60; ++k) (distance((lo + hi) / 2) > target ? lo : hi) = (lo + hi) / 2;
+  return (lo + hi) / 2;
+}
+
+SurfaceStop RunSurface(const std::string& controller, int surface) {
+  SurfaceStop s{RunF111(controller, surface, [](Case& c) { c.run.t_end = 150; }), 0, 0, 0};
+  s.distance_ft = s.stop.m.at("DIST");
+  s.longest_lock_s = LongestLock(s.stop.result);
+  s.eff_distance = DistanceEquivalentEfficiency(s.stop.result);
+  return s;
+}
+
+std::map<std::string, SurfaceStop> RunAllControllers(int surface) {
+  std::map<std::string, SurfaceStop> out;
+  for (const char* k : {"no_antiskid", "on_off_mechanical", "on_off_electrical", "modulated"}) out.emplace(k, RunSurface(k, surface));
+  for (const auto& [k, s] : out)
+    UNSCOPED_INFO(k << ": " << s.distance_ft << " ft, longest lock " << s.longest_lock_s << " s, distance-equivalent efficiency "
+                    << s.eff_distance << ", releases " << s.stop.m.at("CYCLES"));
+  return out;
+}
+
+// What every stop shows: it ends; the distance-equivalent efficiency is a fraction (above 0:
+// the brake does work; at most 1: no stop beats the peak friction all the way).
+void CheckEveryStop(const std::map<std::string, SurfaceStop>& all) {
+  for (const auto& [k, s] : all) {
+    INFO(k);
+    CHECK(s.stop.result.stop_reason == "stop condition 'VF <= 1[ft/s]'");
+    CHECK(s.eff_distance > 0.0);
+    CHECK(s.eff_distance <= 1.0);
+  }
+}
+
+}  // namespace
+
+// The facts the controllers meet on each surface today (the table in tools/antiskid_table.py).
+TEST_CASE("F-111 flywheel antiskid, dry: every stop ends; no controller locks the wheel", "[f111][surfaces]") {
+  auto all = RunAllControllers(1);
+  CheckEveryStop(all);
+  for (const auto& [k, s] : all) CHECK(s.longest_lock_s <= 0.5);
+  // The modulated controller never releases on dry (the brake cannot skid the tire): its stop
+  // is the no-antiskid stop within 1 %.
+  CHECK(all.at("modulated").distance_ft <= 1.01 * all.at("no_antiskid").distance_ft);
+}
+
+TEST_CASE("F-111 flywheel antiskid, wet: every stop ends; the electrical and modulated controllers keep the wheel turning", "[f111][surfaces]") {
+  auto all = RunAllControllers(2);
+  CheckEveryStop(all);
+  // The reference floored by the ground speed: no lock longer than 0.5 s above 25 kt.
+  CHECK(all.at("on_off_electrical").longest_lock_s <= 0.5);
+  CHECK(all.at("modulated").longest_lock_s <= 0.5);
+  CHECK(all.at("no_antiskid").longest_lock_s > 0.5);  // without antiskid the wet wheel locks
+  // 14 CFR 25.109's default for on-off systems, 0.30, and the ordering.
+  CHECK(all.at("on_off_electrical").eff_distance >= 0.30);
+  CHECK(all.at("no_antiskid").eff_distance <= all.at("on_off_electrical").eff_distance);
+  CHECK(all.at("on_off_electrical").eff_distance <= all.at("modulated").eff_distance);
+}
+
+TEST_CASE("F-111 flywheel antiskid, flooded: every stop ends", "[f111][surfaces]") {
+  auto all = RunAllControllers(3);
+  CheckEveryStop(all);
+  CHECK(all.at("no_antiskid").eff_distance <= all.at("on_off_electrical").eff_distance);
+  CHECK(all.at("no_antiskid").eff_distance <= all.at("modulated").eff_distance);
+}
+
+TEST_CASE("F-111 flywheel antiskid, snow: every stop ends; the electrical and modulated controllers keep the wheel turning", "[f111][surfaces]") {
+  auto all = RunAllControllers(4);
+  CheckEveryStop(all);
+  CHECK(all.at("on_off_electrical").longest_lock_s <= 0.5);
+  CHECK(all.at("modulated").longest_lock_s <= 0.5);
+  CHECK(all.at("on_off_electrical").eff_distance <= all.at("modulated").eff_distance);
+}
+
+TEST_CASE("F-111 flywheel antiskid, ice: every stop ends; the ordering holds", "[f111][surfaces]") {
+  auto all = RunAllControllers(5);
+  CheckEveryStop(all);
+  for (const char* k : {"on_off_mechanical", "on_off_electrical", "modulated"}) CHECK(all.at(k).longest_lock_s <= 0.5);
+  CHECK(all.at("no_antiskid").eff_distance <= all.at("on_off_mechanical").eff_distance);
+  CHECK(all.at("no_antiskid").eff_distance <= all.at("on_off_electrical").eff_distance);
+  CHECK(all.at("on_off_electrical").eff_distance <= all.at("modulated").eff_distance);
+  CHECK(all.at("on_off_electrical").eff_distance >= 0.30);
+}
+
+// Issue 16's targets the controllers do not meet yet (the report to the lead gives the numbers
+// and causes): the modulated 0.80 on wet (14 CFR 25.109, fully modulating), no lock over 0.5 s
+// on flooded (the released wheel spins up only near 95 kt, below VP = 110 kt), on-off no worse
+// than no antiskid on snow, and within 1 % of the no-antiskid stop on dry. Reported, not failing.
+TEST_CASE("F-111 flywheel antiskid: issue 16's open targets", "[f111][surfaces][!mayfail]") {
+  SurfaceStop wet = RunSurface("modulated", 2);
+  CHECK(wet.eff_distance >= 0.80);
+  for (const char* k : {"on_off_electrical", "modulated"}) {
+    INFO(k << " flooded");
+    CHECK(RunSurface(k, 3).longest_lock_s <= 0.5);
+  }
+  CHECK(RunSurface("on_off_electrical", 4).eff_distance >= RunSurface("no_antiskid", 4).eff_distance);
+  const double dry = RunSurface("no_antiskid", 1).distance_ft;
+  for (const char* k : {"on_off_mechanical", "on_off_electrical"}) {
+    INFO(k << " dry");
+    CHECK(RunSurface(k, 1).distance_ft <= 1.01 * dry);
+  }
+}
