@@ -19,6 +19,7 @@ add_executable(skidflow_tests
   spec/bad_input_test.cpp
   spec/case_test.cpp
   spec/run_options_test.cpp
+  spec/parameter_choices_test.cpp
   diagrams/repository_test.cpp
   run/trim_metrics_test.cpp
   run/native_test.cpp

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "engine/core/error.h"
+
 namespace skidflow {
 
 double ConvertOverride(const Json& value, const Unit& target, std::string* problem) {
@@ -19,6 +21,24 @@ double ConvertOverride(const Json& value, const Unit& target, std::string* probl
     return 0.0;
   }
 }
+
+namespace {
+
+// A parameter with choices takes one of their numbers (or, given by name, was mapped to it in
+// Override); anything else is refused with the list.
+std::string CheckChoice(const ParameterDecl& decl, const Json& value, double internal) {
+  std::string list;
+  bool found = false;
+  for (const auto& [choice, number] : decl.choices) {
+    list += (list.empty() ? "" : ", ") + choice + " (" + FormatNumber(number) + ")";
+    found = found || (!value.is_string() && internal == decl.unit.ToInternal(number));
+  }
+  if (found) return "";
+  std::string given = value.is_string() ? "'" + value.get<std::string>() + "'" : FormatNumber(decl.unit.FromInternal(internal));
+  return given + " is not one of its choices: " + list;
+}
+
+}  // namespace
 
 InstanceScope::InstanceScope(const ModuleInstance& module, std::shared_ptr<const Diagram> diagram)
     : module_(module), diagram_(std::move(diagram)) {
@@ -127,6 +147,8 @@ void InstanceScope::Override(const std::string& name, const ValueOverride& value
   it->second.value = value.value;
   it->second.where = value.where;
   it->second.overridden = true;
+  for (const auto& [choice, number] : it->second.decl->choices)
+    if (value.value.is_string() && value.value.get<std::string>() == choice) it->second.value = number;
 }
 
 void InstanceScope::ApplyModuleOverrides(Diagnostics& diagnostics) {
@@ -153,7 +175,9 @@ bool InstanceScope::Resolve(const std::string& name, std::vector<std::string>& c
   }
   const Unit& unit = p.decl->unit;
   std::string problem;
-  if (p.value.is_number() || p.value.is_object()) {
+  if (!p.decl->choices.empty() && p.value.is_string()) {
+    problem = CheckChoice(*p.decl, p.value, 0.0);
+  } else if (p.value.is_number() || p.value.is_object()) {
     p.internal = ConvertOverride(p.value, unit, &problem);
   } else {
     p.resolving = true;
@@ -189,6 +213,7 @@ bool InstanceScope::Resolve(const std::string& name, std::vector<std::string>& c
     p.resolving = false;
   }
   if (problem.empty() && !std::isfinite(p.internal)) problem = "the value is not finite";
+  if (problem.empty() && !p.decl->choices.empty()) problem = CheckChoice(*p.decl, p.value, p.internal);
   if (!problem.empty()) {
     if (!p.failed) {
       Location at = p.where;

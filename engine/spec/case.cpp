@@ -1,5 +1,7 @@
 #include "engine/spec/case.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <set>
@@ -172,6 +174,10 @@ ValueOverride ParseSetArgument(const std::string& text) {
   const char* begin = rest.c_str();
   char* end = nullptr;
   double value = std::strtod(begin, &end);
+  // A bare name is a choice of the parameter's (runway.SURFACE=wet); the linker checks it.
+  bool bare_name = !rest.empty() && (std::isalpha(static_cast<unsigned char>(rest[0])) || rest[0] == '_') &&
+                   std::all_of(rest.begin(), rest.end(), [](char ch) { return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_'; });
+  if (bare_name) return ValueOverride{name, Json(rest), where};
   if (end == begin || !std::isfinite(value))
     throw InputError({Problem{where, "'" + rest + "' does not start with a number"}});
   std::string unit = end;

@@ -105,7 +105,7 @@ Diagram ParseDiagram(const Json& json, const std::string& path) {
         Location at = top.At("parameters");
         at.pointer = PointerTo(at.pointer, it.key());
         ObjectReader r(it.value(), at, d);
-        r.AllowOnly({"value", "unit", "source", "description"});
+        r.AllowOnly({"value", "unit", "source", "description", "choices"});
         ParameterDecl p;
         p.name = it.key();
         p.where = at;
@@ -119,6 +119,15 @@ Diagram ParseDiagram(const Json& json, const std::string& path) {
         if (unit) p.unit = *unit;
         p.source = r.RequireString("source");
         r.OptionalString("description");
+        if (const Json* c = r.Get("choices")) {
+          if (!c->is_object() || c->empty()) r.Problem("choices", "expected an object of NAME: number, at least one");
+          else
+            for (auto ci = c->begin(); ci != c->end(); ++ci) {
+              if (!IsName(ci.key())) r.Problem("choices", "'" + ci.key() + "' is not a choice name (letters, digits, _)");
+              else if (!ci.value().is_number()) r.Problem("choices", "choice '" + ci.key() + "': expected a number");
+              else p.choices.emplace_back(ci.key(), ci.value().get<double>());
+            }
+        }
         if (r.ok()) diagram.parameters.push_back(p);
       }
     }

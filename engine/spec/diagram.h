@@ -33,6 +33,9 @@ struct ParameterDecl {
   Json value;  // a number in `unit`, or an expression (string) of other parameters
   Unit unit;
   std::string source;
+  // "choices": {NAME: number, ...}: the only values the parameter may take (in `unit`), and
+  // the names a case or --set may give instead of the number (a runway surface by name).
+  std::vector<std::pair<std::string, double>> choices;
   Location where;
 };
 
