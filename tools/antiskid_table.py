@@ -14,9 +14,14 @@ the run at each speed, and D(eta) = integral of V dV / (A + (eta*MUPK*FNM - FDRA
 for D(eta) = D by bisection.
 
 Usage: tools/antiskid_table.py [--runner build/diagram_run] [--controllers a,b] [--surfaces dry,wet]
-       [--json out.json] [--t-end 150]
+       [--json out.json] [--t-end 150] [--jobs 2] [--keep DIR]
+
+The main job, the four controllers on dry and wet with the strip chart of the modulated wet stop:
+  tools/antiskid_table.py --surfaces dry,wet --keep out/antiskid &&
+  tools/plot_strip_chart.py out/antiskid/modulated_wet.csv out/antiskid/modulated_wet.png
 """
 import argparse
+import concurrent.futures
 import csv
 import json
 import os
@@ -109,7 +114,7 @@ def run(runner, controller, surface, out_csv, out_summary, extra=()):
     return summary, read_csv(out_csv)
 
 
-def analyse(summary, c, t_end):
+def analyse(summary, c):
     m = summary["metrics"]
     value = lambda k: m[k]["value"] if k in m else float("nan")
     stopped = summary["stop_reason"].startswith("stop condition")
@@ -134,6 +139,8 @@ def main():
     p.add_argument("--controllers", default=",".join(CONTROLLERS))
     p.add_argument("--surfaces", default=",".join(SURFACES))
     p.add_argument("--json", help="write the table as JSON to this file")
+    p.add_argument("--jobs", type=int, default=2, help="runs at once (default 2)")
+    p.add_argument("--keep", help="keep each run's CSV and summary in this folder (CONTROLLER_SURFACE.csv)")
     p.add_argument("--t-end", default="150", help="the run's end time, s (default 150: the cases' 60 s cannot see a stop on flooded or ice, "
                    "where the mains' best friction of 0.18 on ice, NASA TR R-20, with 88.5 %% of the weight gives under 0.16 g, 45 s from 140 kt)")
     args = p.parse_args()
@@ -143,13 +150,19 @@ def main():
         bad = [n for n in name if n not in allowed]
         if bad:
             sys.exit(f"{what}: {', '.join(bad)} not one of {', '.join(allowed)}")
-    results = {}
+    runs = [(k, s) for s in surfaces for k in controllers]
     with tempfile.TemporaryDirectory() as tmp:
-        for s in surfaces:
-            for k in controllers:
-                csv_path, sum_path = os.path.join(tmp, f"{k}_{s}.csv"), os.path.join(tmp, f"{k}_{s}.json")
-                summary, c = run(args.runner, k, s, csv_path, sum_path, ("--t-end", args.t_end))
-                results[f"{k}:{s}"] = analyse(summary, c, None)
+        folder = args.keep or tmp
+        os.makedirs(folder, exist_ok=True)
+
+        def one(run_id):
+            k, s = run_id
+            csv_path, sum_path = os.path.join(folder, f"{k}_{s}.csv"), os.path.join(folder, f"{k}_{s}.json")
+            summary, c = run(args.runner, k, s, csv_path, sum_path, ("--t-end", args.t_end))
+            return analyse(summary, c)
+
+        with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
+            results = {f"{k}:{s}": r for (k, s), r in zip(runs, pool.map(one, runs))}
     head = f"{'surface':8} {'controller':18} {'stop':>4} {'dist ft':>8} {'v_end kt':>8} {'lock s':>6} {'eff':>5} {'eff_d':>5} {'rel':>5} {'Hz':>5} {'PBmax':>6} {'Fdrag':>6}"
     print(head)
     for s in surfaces:
