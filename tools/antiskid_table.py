@@ -18,7 +18,7 @@ Usage: tools/antiskid_table.py [--runner build/diagram_run] [--controllers a,b] 
 
 The main job, the four controllers on dry and wet with the strip chart of the modulated wet stop:
   tools/antiskid_table.py --surfaces dry,wet --keep out/antiskid &&
-  tools/plot_strip_chart.py out/antiskid/modulated_wet.csv out/antiskid/modulated_wet.png
+  /usr/bin/python3 tools/plot_strip_chart.py out/antiskid/modulated_wet.csv out/antiskid/modulated_wet.png
 """
 import argparse
 import concurrent.futures
