@@ -219,7 +219,7 @@ void CheckEveryStop(const std::map<std::string, SurfaceStop>& all) {
 }  // namespace
 
 // The facts the controllers meet on each surface today (the table in tools/antiskid_table.py).
-TEST_CASE("F-111 flywheel antiskid, dry: every stop ends; no controller locks the wheel", "[f111][surfaces]") {
+TEST_CASE("F-111 flywheel antiskid, dry: every stop ends, no controller locks the wheel", "[f111][surfaces]") {
   auto all = RunAllControllers(1);
   CheckEveryStop(all);
   for (const auto& [k, s] : all) CHECK(s.longest_lock_s <= 0.5);
@@ -228,7 +228,7 @@ TEST_CASE("F-111 flywheel antiskid, dry: every stop ends; no controller locks th
   CHECK(all.at("modulated").distance_ft <= 1.01 * all.at("no_antiskid").distance_ft);
 }
 
-TEST_CASE("F-111 flywheel antiskid, wet: every stop ends; the electrical and modulated controllers keep the wheel turning", "[f111][surfaces]") {
+TEST_CASE("F-111 flywheel antiskid, wet: every stop ends, the electrical and modulated controllers keep the wheel turning", "[f111][surfaces]") {
   auto all = RunAllControllers(2);
   CheckEveryStop(all);
   // The reference floored by the ground speed: no lock longer than 0.5 s above 25 kt.
@@ -248,7 +248,7 @@ TEST_CASE("F-111 flywheel antiskid, flooded: every stop ends", "[f111][surfaces]
   CHECK(all.at("no_antiskid").eff_distance <= all.at("modulated").eff_distance);
 }
 
-TEST_CASE("F-111 flywheel antiskid, snow: every stop ends; the electrical and modulated controllers keep the wheel turning", "[f111][surfaces]") {
+TEST_CASE("F-111 flywheel antiskid, snow: every stop ends, the electrical and modulated controllers keep the wheel turning", "[f111][surfaces]") {
   auto all = RunAllControllers(4);
   CheckEveryStop(all);
   CHECK(all.at("on_off_electrical").longest_lock_s <= 0.5);
@@ -256,7 +256,7 @@ TEST_CASE("F-111 flywheel antiskid, snow: every stop ends; the electrical and mo
   CHECK(all.at("on_off_electrical").eff_distance <= all.at("modulated").eff_distance);
 }
 
-TEST_CASE("F-111 flywheel antiskid, ice: every stop ends; the ordering holds", "[f111][surfaces]") {
+TEST_CASE("F-111 flywheel antiskid, ice: every stop ends, the ordering holds", "[f111][surfaces]") {
   auto all = RunAllControllers(5);
   CheckEveryStop(all);
   for (const char* k : {"on_off_mechanical", "on_off_electrical", "modulated"}) CHECK(all.at(k).longest_lock_s <= 0.5);
