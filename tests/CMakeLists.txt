@@ -22,6 +22,7 @@ add_executable(skidflow_tests
   spec/run_options_test.cpp
   spec/loader_test.cpp
   spec/composite_test.cpp
+  spec/parameter_choices_test.cpp
   diagrams/repository_test.cpp
   run/trim_metrics_test.cpp
   run/native_test.cpp

@@ -100,7 +100,7 @@ void ReadModuleHeader(ObjectReader& top, Diagnostics& d, Diagram& diagram) {
         Location at = top.At("parameters");
         at.pointer = PointerTo(at.pointer, it.key());
         ObjectReader r(it.value(), at, d);
-        r.AllowOnly({"value", "unit", "source", "description", "range"});
+        r.AllowOnly({"value", "unit", "source", "description", "range", "choices"});
         ParameterDecl p;
         p.name = it.key();
         p.where = at;
@@ -117,6 +117,15 @@ void ReadModuleHeader(ObjectReader& top, Diagnostics& d, Diagram& diagram) {
         if (r.Has("range") && p.range != "positive" && p.range != "non-negative")
           r.Problem("range", "expected \"positive\" or \"non-negative\", got \"" + p.range + "\"");
         r.OptionalString("description");
+        if (const Json* c = r.Get("choices")) {
+          if (!c->is_object() || c->empty()) r.Problem("choices", "expected an object of NAME: number, at least one");
+          else
+            for (auto ci = c->begin(); ci != c->end(); ++ci) {
+              if (!IsName(ci.key())) r.Problem("choices", "'" + ci.key() + "' is not a choice name (letters, digits, _)");
+              else if (!ci.value().is_number()) r.Problem("choices", "choice '" + ci.key() + "': expected a number");
+              else p.choices.emplace_back(ci.key(), ci.value().get<double>());
+            }
+        }
         if (r.ok()) diagram.parameters.push_back(p);
       }
     }

@@ -37,6 +37,9 @@ struct ParameterDecl {
   // "positive" or "non-negative" where the physics demands it (a mass, a stiffness, an area,
   // a time constant), checked at link whatever value a case gives; "" for any value.
   std::string range;
+  // "choices": {NAME: number, ...}: the only values the parameter may take (in `unit`), and
+  // the names a case or --set may give instead of the number (a runway surface by name).
+  std::vector<std::pair<std::string, double>> choices;
   Location where;
 };
 

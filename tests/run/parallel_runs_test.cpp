@@ -16,10 +16,7 @@ using namespace skidflow::test;
 
 namespace {
 
-std::string F111Case() {
-  const std::string moved = SourcePath("cases/f111/modulated.json");  // after the cases' regrouping
-  return std::filesystem::exists(moved) ? moved : SourcePath("cases/f111_flywheel_modulated.json");
-}
+std::string F111Case() { return SourcePath("cases/f111/modulated.json"); }
 
 ValueOverride TouchdownSpeed(double knots) {
   return ValueOverride{"VF", Json{{"value", knots}, {"unit", "kt"}}, Location{"test", "/initial/VF", "", ""}};
