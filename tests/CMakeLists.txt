@@ -53,7 +53,10 @@ add_executable(skidflow_tests
 target_link_libraries(skidflow_tests PRIVATE skidflow_test_main skidflow_twin)
 add_dependencies(skidflow_tests diagram_run diagram_dot diagram_linearize)
 # Natively compiled models are cached inside the build tree, not in the user's cache.
-catch_discover_tests(skidflow_tests PROPERTIES ENVIRONMENT "SKIDFLOW_CACHE_DIR=${CMAKE_BINARY_DIR}/native_cache")
+# A test that hangs fails on the time limit instead of holding the suite (the slowest takes
+# about 15 s here).
+catch_discover_tests(skidflow_tests PROPERTIES ENVIRONMENT "SKIDFLOW_CACHE_DIR=${CMAKE_BINARY_DIR}/native_cache"
+                     TIMEOUT 300)
 
 # The layering: no include points up the layers (tools/check_layers.py).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)

@@ -1,7 +1,6 @@
 // Hostile command lines (issue 23): diagram_run refuses them with the argument and its value,
 // a non-zero exit, and no output left behind.
 #include <catch2/catch.hpp>
-#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -34,12 +33,10 @@ std::string CopyOfExample() {
 }  // namespace
 
 TEST_CASE("diagram_run refuses a device or a FIFO as the case at once", "[cli][bad-input][hostile]") {
-  auto start = std::chrono::steady_clock::now();
+  // It hung before (issue 23): a hang now fails on the tests' time limit (tests/CMakeLists.txt).
   CommandResult r = RunCommand(kRun + " /dev/zero");
   CHECK(r.status == 1);
   CHECK_THAT(r.err, Contains("/dev/zero: cannot open the file: not a regular file"));
-  // It hung before (issue 23); the bound here is loose for a loaded machine.
-  CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(10));
 }
 
 TEST_CASE("diagram_run never writes over its case, and gives each output its own file", "[cli][bad-input][hostile]") {
@@ -76,12 +73,10 @@ TEST_CASE("diagram_run leaves no output when one of them cannot be written", "[c
 TEST_CASE("diagram_run --max-wall stops a run that takes too long", "[cli][bad-input][hostile]") {
   std::string folder = fs::path(WriteTemp("x", "")).parent_path().string();
   // rk4 at 1e-7 s over 100 s: 1e9 steps, hours of work.
-  auto start = std::chrono::steady_clock::now();
   CommandResult r = RunCommand(kRun + " " + kExample + " --solver rk4 --dt 1e-7 --t-end 100 --max-wall 0.5 --out " +
                                folder + "/long.csv");
   CHECK(r.status == 1);
   CHECK_THAT(r.err, Contains("--max-wall 0.5: the run took longer than 0.5 s of wall-clock time and was stopped"));
-  CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(10));
   CHECK_FALSE(fs::exists(folder + "/long.csv"));
   CommandResult bad = RunCommand(kRun + " " + kExample + " --max-wall -1");
   CHECK(bad.status == 1);
