@@ -215,19 +215,21 @@ TEST_CASE("the spin-up case runs and plot_mu_slip.py draws its mu-slip curve", "
 }
 
 TEST_CASE("the README's main job runs and plot_strip_chart.py draws its strip chart", "[cli][f111]") {
-  // The first 2 s of the default F-111 case, to keep the test short: it has not stopped, so it
-  // says how far it got instead of a stopping distance (--allow-no-stop: exit 0).
-  std::string csv = WriteTemp("f111.csv", ""), summary = WriteTemp("f111.json", "");
+  // The main job's pipeline on one of its stops, to keep the test short: the table script runs
+  // the modulated controller on the wet runway, keeps its CSV, and the strip chart is drawn.
+  std::string folder = std::filesystem::path(WriteTemp("x", "")).parent_path().string() + "/antiskid";
   std::string png = WriteTemp("f111.png", ""), svg = WriteTemp("f111.svg", "");
-  CommandResult run = RunCommand(kRun + " " + SourcePath("cases/f111/modulated.json") + " --t-end 2 --allow-no-stop --out " + csv +
-                                 " --summary " + summary);
+  CommandResult run = RunCommand("cd " + SourcePath("") + " && tools/antiskid_table.py --runner " + kRun +
+                                 " --controllers modulated --surfaces wet --keep " + folder);
   REQUIRE(run.status == 0);
-  CHECK_THAT(run.out, Contains("did not stop: ") && Contains("antiskid efficiency") && Contains("energy balance residual"));
+  CHECK_THAT(run.out, Contains("wet      modulated           yes"));
+  REQUIRE(std::filesystem::exists(folder + "/modulated_wet.csv"));
   if (RunCommand("/usr/bin/python3 -c 'import matplotlib'").status != 0) {
     WARN("python3-matplotlib is not installed; the strip chart is not drawn");
     return;
   }
-  CommandResult plot = RunCommand(SourcePath("tools/plot_strip_chart.py") + " " + csv + " " + png + " " + svg);
+  CommandResult plot = RunCommand("/usr/bin/python3 " + SourcePath("tools/plot_strip_chart.py") + " " + folder +
+                                  "/modulated_wet.csv " + png + " " + svg);
   CHECK(plot.status == 0);
   std::ifstream in(svg);
   std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
