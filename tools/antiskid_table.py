@@ -14,7 +14,7 @@ the run at each speed, and D(eta) = integral of V dV / (A + (eta*MUPK*FNM - FDRA
 for D(eta) = D by bisection; every step counts with its signed speed change dV.
 
 Usage: tools/antiskid_table.py [--runner build/diagram_run] [--controllers a,b] [--surfaces dry,wet]
-       [--json out.json] [--t-end 150] [--jobs 2] [--keep DIR]
+       [--json out.json] [--t-end 150] [--jobs 2] [--keep DIR] [--set NAME=VALUE]...
 
 The main job, the four controllers on dry and wet with the strip chart of the modulated wet stop:
   tools/antiskid_table.py --surfaces dry,wet --keep out/antiskid &&
@@ -143,6 +143,8 @@ def main():
     p.add_argument("--surfaces", default=",".join(SURFACES))
     p.add_argument("--json", help="write the table as JSON to this file")
     p.add_argument("--jobs", type=int, default=2, help="runs at once (default 2)")
+    p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                   help="passed to every run as diagram_run's --set (e.g. airplane.VF0=100[kt] for another touchdown speed)")
     p.add_argument("--keep", help="keep each run's CSV and summary in this folder (CONTROLLER_SURFACE.csv)")
     p.add_argument("--t-end", default="150", help="the run's end time, s (default 150: the cases' 60 s cannot see a stop on flooded or ice, "
                    "where the mains' best friction of 0.18 on ice, NASA TR R-20, with 88.5 %% of the weight gives under 0.16 g, 45 s from 140 kt)")
@@ -161,7 +163,8 @@ def main():
         def one(run_id):
             k, s = run_id
             csv_path, sum_path = os.path.join(folder, f"{k}_{s}.csv"), os.path.join(folder, f"{k}_{s}.json")
-            summary, c = run(args.runner, k, s, csv_path, sum_path, ("--t-end", args.t_end))
+            sets = [a for v in args.set for a in ("--set", v)]
+            summary, c = run(args.runner, k, s, csv_path, sum_path, ("--t-end", args.t_end, *sets))
             return analyse(summary, c)
 
         with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
