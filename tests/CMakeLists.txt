@@ -50,6 +50,7 @@ add_executable(skidflow_tests
   diagrams/hydraulics_test.cpp
   diagrams/flywheel_test.cpp
   diagrams/antiskid_test.cpp
+  diagrams/control_notch_test.cpp
   diagrams/module_modes_test.cpp
   cases/f111_flywheel_test.cpp
   cases/f111_3dof_test.cpp

@@ -1,0 +1,61 @@
+// The wheel-speed notch in the controllers' sensor path (diagrams/sensor_notch.json): its
+// frequency response against the closed form N(jw) = (WN^2 - w^2)/(WN^2 - w^2 + 2j*ZN*WN*w).
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <complex>
+
+#include "tests/test_support.h"
+
+using namespace skidflow;
+using namespace skidflow::test;
+using Catch::Matchers::WithinAbs;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kFN = 13.45, kZN = 0.3;  // the diagram's notch frequency (Hz) and width
+
+// A speed source VWMS = A*sin(2*pi*F*t) through the notch; the response fitted from 0.5 s, when
+// the start's transient (decay rate ZN*WN = 25/s) is down to e^-12.7.
+Sinusoid Response(double hz, double* input_amplitude) {
+  const std::string source = WriteTemp("notch_source.json", R"({"name": "notch_source", "title": "speed sine",
+    "interface": {"outputs": [{"name": "VWMS", "unit": "in/s", "description": "speed"}]},
+    "parameters": {"A": {"value": 100, "unit": "in/s", "source": "test"}, "F": {"value": 1, "unit": "Hz", "source": "test"}},
+    "blocks": [{"id": "S.1", "type": "clock", "out": "T", "unit": "s"},
+               {"id": "S.2", "type": "function", "out": "VWMS", "unit": "in/s", "expr": "A*sin(2*pi*F*T)"}]})");
+  const std::string text = R"({"name": "notch", "title": "notch on a sine", "modules": [
+    {"instance": "src", "diagram": ")" + source + R"("},
+    {"instance": "notch", "diagram": ")" + SourcePath("diagrams/sensor_notch.json") + R"("}],
+    "run": {"solver": "dopri5", "rtol": 1e-9, "atol": 1e-9, "max_step": 0.0005, "t_end": 1.5},
+    "record": {"signals": ["VWMS", "VWM"], "interval": 0.0005}})";
+  RunResult r = RunCaseText(text, {"src.F=" + std::to_string(hz)});
+  std::vector<double> t = Column(r, "t"), u = Column(r, "VWMS"), y = Column(r, "VWM"), ts, us, ys;
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (t[i] >= 0.5) ts.push_back(t[i]), us.push_back(u[i]), ys.push_back(y[i]);
+  const double w = 2 * kPi * hz;
+  Sinusoid in = FitSinusoid(ts, us, w), out = FitSinusoid(ts, ys, w);
+  *input_amplitude = in.amplitude;
+  out.phase = std::remainder(out.phase - in.phase, 2 * kPi);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("wheel-speed notch: the closed-form gain and phase, nothing at the tire's mode", "[antiskid][notch]") {
+  const double wn = 2 * kPi * kFN;
+  // 3 cps (the valve's bandwidth, the antiskid loop's band): gain 0.990, lag 8.0 degrees;
+  // the mode itself: nothing passes; the torsional mode, 32.2 Hz: 0.957, a notch passes it.
+  for (double hz : {3.0, kFN, 32.2}) {
+    INFO(hz << " Hz");
+    const double w = 2 * kPi * hz;
+    const std::complex<double> n = (wn * wn - w * w) / std::complex<double>(wn * wn - w * w, 2 * kZN * wn * w);
+    double a = 0;
+    const Sinusoid s = Response(hz, &a);
+    CHECK_THAT(s.amplitude / a, WithinAbs(std::abs(n), 1e-4));
+    if (std::abs(n) > 0.1) CHECK_THAT(s.phase, WithinAbs(std::arg(n), 1e-3));
+  }
+  // The hand values the diagram's notes state.
+  const double r = 3 / kFN;
+  CHECK_THAT(std::atan(2 * kZN * r / (1 - r * r)) * 180 / kPi, WithinAbs(8.0, 0.05));
+  CHECK_THAT(2 * kZN / wn, WithinAbs(0.0071, 0.00005));
+}
