@@ -22,11 +22,13 @@ struct Stop {
   std::map<std::string, double> m;  // metrics by id, in their units
 };
 
-Stop RunF111(const std::string& variant, int surface, const std::function<void(Case&)>& modify = {}) {
+Stop RunF111(const std::string& variant, int surface, const std::function<void(Case&)>& modify = {},
+             const std::vector<std::string>& sets = {}) {
   Case c = LoadCase(SourcePath("cases/f111/" + variant + ".json"));
   if (modify) modify(c);
   LinkOptions options;
   options.overrides.push_back(ParseSetArgument("runway.SURFACE=" + std::to_string(surface)));
+  for (const std::string& set : sets) options.overrides.push_back(ParseSetArgument(set));
   Model model = Link(c, options);
   Stop s{Simulation(model, c.run, c.record, c.metrics).Run(), {}};
   for (const MetricValue& v : s.result.metrics) s.m[v.id] = v.value;
@@ -279,6 +281,38 @@ TEST_CASE("F-111 flywheel antiskid, ice: every stop ends, the ordering holds", "
   CHECK(all.at("no_antiskid").eff_distance <= all.at("on_off_electrical").eff_distance);
   CHECK(all.at("on_off_electrical").eff_distance <= all.at("modulated").eff_distance);
   CHECK(all.at("on_off_electrical").eff_distance >= 0.30);
+}
+
+// Issue 16: the on-off electrical stop on dry at the ends of the touchdown speeds, 100 and
+// 160 kt (the touchdown study's range). Before the notch in its wheel-speed path
+// (diagrams/sensor_notch.json) neither stopped in 60 s: the wheel rang at the tread belt's
+// fore-aft mode after every brake step, the reference followed the ringing's peaks up and the
+// deceleration detector took its troughs for skids (528 releases at 100 kt).
+TEST_CASE("F-111 flywheel, on-off electrical, dry, touchdown at 100 and 160 kt: the stop ends, no worse than without antiskid", "[f111][surfaces]") {
+  for (double kt : {100.0, 160.0}) {
+    INFO(kt << " kt");
+    auto run = [&](const std::string& variant) {
+      return RunF111(variant, 1, [](Case& c) { c.run.t_end = 150; }, {"airplane.VF0=" + std::to_string(kt) + "[kt]"});
+    };
+    const Stop electrical = run("on_off_electrical"), none = run("no_antiskid");
+    INFO("on-off electrical " << electrical.m.at("DIST") << " ft, " << electrical.m.at("CYCLES") << " releases; no antiskid "
+                              << none.m.at("DIST") << " ft");
+    CHECK(electrical.result.stop_reason == "stop condition 'VF <= 1[ft/s]'");
+    CHECK(electrical.m.at("DIST") <= 1.01 * none.m.at("DIST"));
+    if (kt == 100.0) {
+      // At 100 kt the brake cannot skid the dry tire: its torque stays below the tire's peak
+      // ground torque MUPK*FNM*RUR all along the unreleased stop (by hand at touchdown, 305,000
+      // lbf*in at 2800 psi against 0.777*23,100 lbf*22.3 in = 400,000 lbf*in), so every release
+      // would be a false one.
+      const std::vector<double> tbt = Column(none.result, "TBT"), mupk = Column(none.result, "MUPK"), fnm = Column(none.result, "FNM"),
+                                rur = Column(none.result, "RUR");
+      double worst = 0;
+      for (std::size_t i = 0; i < tbt.size(); ++i) worst = std::max(worst, tbt[i] / (mupk[i] * fnm[i] * rur[i]));
+      INFO("largest brake torque over the tire's peak ground torque, no antiskid: " << worst);
+      CHECK(worst < 1.0);
+      CHECK(electrical.m.at("CYCLES") == 0.0);
+    }
+  }
 }
 
 // Tolerance study of the modulated wet stop (issue 16): the cycling no longer bifurcates with
