@@ -253,9 +253,12 @@ TEST_CASE("F-111 flywheel antiskid, wet: every stop ends, the electrical and mod
   CHECK(all.at("on_off_electrical").longest_lock_s <= 0.5);
   CHECK(all.at("modulated").longest_lock_s <= 0.5);
   CHECK(all.at("no_antiskid").longest_lock_s > 0.5);  // without antiskid the wet wheel locks
-  // The ordering. (14 CFR 25.109's on-off default, 0.30, is not met on wet: issue 16.)
+  // The ordering, and 14 CFR 25.109's default for on-off systems, 0.30, met by the electrical
+  // controller since its wheel speed is notched against the tire's ringing and its minimum
+  // release outlasts a period of it (the modulated system's 0.80 is not met: issue 16).
   CHECK(all.at("no_antiskid").eff_distance <= all.at("on_off_electrical").eff_distance);
   CHECK(all.at("on_off_electrical").eff_distance <= all.at("modulated").eff_distance);
+  CHECK(all.at("on_off_electrical").eff_distance >= 0.30);
 }
 
 TEST_CASE("F-111 flywheel antiskid, flooded: every stop ends", "[f111][surfaces]") {
