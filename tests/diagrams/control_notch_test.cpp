@@ -18,11 +18,11 @@ constexpr double kFN = 13.45, kZN = 0.3;  // the diagram's notch frequency (Hz) 
 // A speed source VWMS = A*sin(2*pi*F*t) through the notch; the response fitted from 0.5 s, when
 // the start's transient (decay rate ZN*WN = 25/s) is down to e^-12.7.
 Sinusoid Response(double hz, double* input_amplitude) {
-  const std::string source = WriteTemp("notch_source.json", R"({"name": "notch_source", "title": "speed sine",
+  const std::string source = WriteTemp("notch_source.json", R"j({"name": "notch_source", "title": "speed sine", "source": "test bench",
     "interface": {"outputs": [{"name": "VWMS", "unit": "in/s", "description": "speed"}]},
     "parameters": {"A": {"value": 100, "unit": "in/s", "source": "test"}, "F": {"value": 1, "unit": "Hz", "source": "test"}},
     "blocks": [{"id": "S.1", "type": "clock", "out": "T", "unit": "s"},
-               {"id": "S.2", "type": "function", "out": "VWMS", "unit": "in/s", "expr": "A*sin(2*pi*F*T)"}]})");
+               {"id": "S.2", "type": "function", "out": "VWMS", "unit": "in/s", "expr": "A*sin(2*pi*F*T)"}]})j");
   const std::string text = R"({"name": "notch", "title": "notch on a sine", "modules": [
     {"instance": "src", "diagram": ")" + source + R"("},
     {"instance": "notch", "diagram": ")" + SourcePath("diagrams/sensor_notch.json") + R"("}],
