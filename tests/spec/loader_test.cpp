@@ -74,15 +74,18 @@ TEST_CASE("a derived case removes a module, deletes a key with null and extends 
 
 TEST_CASE("the F-111 variants are the base with the controller, valve and controller trim swapped", "[case][extends]") {
   // What the four files said before they were made to extend one base (git history of
-  // cases/f111_flywheel_*.json): these differences and no others.
+  // cases/f111_flywheel_*.json): these differences and no others; since issue 16 the
+  // electrical variant also puts a notch between the sensor and the controller.
   Case modulated = LoadCase(SourcePath("cases/f111/modulated.json"));
   Case electrical = LoadCase(SourcePath("cases/f111/on_off_electrical.json"));
   Case none = LoadCase(SourcePath("cases/f111/no_antiskid.json"));
   CHECK(modulated.name == "f111_flywheel_modulated");
-  REQUIRE(electrical.modules.size() == 9);
+  REQUIRE(electrical.modules.size() == 10);
+  CHECK(electrical.modules[9].diagram_path == SourcePath("diagrams/sensor_notch.json"));
   CHECK(electrical.modules[1].diagram_path == SourcePath("diagrams/valves/valve_solenoid.json"));
   CHECK(electrical.modules[8].diagram_path == SourcePath("diagrams/control/on_off_electrical.json"));
-  REQUIRE(electrical.run.trim.size() == 4);
+  REQUIRE(electrical.run.trim.size() == 5);
+  CHECK(electrical.run.trim[4].vary == std::vector<std::string>{"notch.P", "notch.Q"});
   CHECK(electrical.run.trim[3].vary == std::vector<std::string>{"ctl.VREF", "ctl.VWL"});
   CHECK(electrical.run.trim[3].guess ==
         std::vector<std::pair<std::string, std::string>>{{"ctl.VREF", "VWM"}, {"ctl.VWL", "VWM"}});
