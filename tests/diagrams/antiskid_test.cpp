@@ -55,8 +55,9 @@ TEST_CASE("sensor, controller and valve equations at hand-computed points", "[an
   Model e = LinkDiagramFile("diagrams/control/on_off_electrical.json");
   // 6b.2: (2900 - 3000)/0.02 = -5000 in/s^2.
   CHECK_THAT(e.EvaluateBlock(BlockById(e, "6b.2"), {{"VWM", 2900.0}, {"VWL", 3000.0}}), WithinRel(-5000.0, 1e-12));
-  // 6b.3: falling faster than AREF = 0.8 g is held at -0.8 g.
-  CHECK_THAT(e.EvaluateBlock(BlockById(e, "6b.3"), {{"VWM", 2000.0}, {"VREF", 3000.0}}), WithinRel(-0.8 * kG, 1e-9));
+  // 6b.3: falling faster than AREF = 0.8 g is held at -0.8 g (the reference inside its
+  // ground-speed band, KGR*VF = 2850 to VF/KGR = 3158 in/s, which neither bound then moves).
+  CHECK_THAT(e.EvaluateBlock(BlockById(e, "6b.3"), {{"VWM", 2000.0}, {"VREF", 3000.0}, {"VF", 3000.0}}), WithinRel(-0.8 * kG, 1e-9));
   // 6b.5: deceleration past 2.5 g (-1000 in/s^2 < -965) with the timer at 0 and the wheel
   // below KAPP of the reference (2800 < 0.95*3000 = 2850, above KREL*3000 = 2550): set (1);
   // the same deceleration with the wheel at the reference is not armed: hold (0).
