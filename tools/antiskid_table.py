@@ -14,7 +14,7 @@ the run at each speed, and D(eta) = integral of V dV / (A + (eta*MUPK*FNM - FDRA
 for D(eta) = D by bisection; every step counts with its signed speed change dV.
 
 Usage: tools/antiskid_table.py [--runner build/diagram_run] [--controllers a,b] [--surfaces dry,wet]
-       [--json out.json] [--t-end 150] [--jobs 2] [--keep DIR] [--set NAME=VALUE]...
+       [--json out.json] [--t-end 200] [--jobs 2] [--keep DIR] [--set NAME=VALUE]...
 
 The main job, the four controllers on dry and wet with the strip chart of the modulated wet stop:
   tools/antiskid_table.py --surfaces dry,wet --keep out/antiskid &&
@@ -146,8 +146,9 @@ def main():
     p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                    help="passed to every run as diagram_run's --set (e.g. airplane.VF0=100[kt] for another touchdown speed)")
     p.add_argument("--keep", help="keep each run's CSV and summary in this folder (CONTROLLER_SURFACE.csv)")
-    p.add_argument("--t-end", default="150", help="the run's end time, s (default 150: the cases' 60 s cannot see a stop on flooded or ice, "
-                   "where the mains' best friction of 0.18 on ice, NASA TR R-20, with 88.5 %% of the weight gives under 0.16 g, 45 s from 140 kt)")
+    p.add_argument("--t-end", default="200", help="the run's end time, s (default 200: the cases' 60 s cannot see a stop on flooded or ice, "
+                   "where the mains' best friction of 0.18 on ice, NASA TR R-20, with 88.5 %% of the weight gives under 0.16 g, 45 s from 140 kt; "
+                   "a locked wheel on flooded from 160 kt stops at 153 s)")
     args = p.parse_args()
     controllers = args.controllers.split(",")
     surfaces = args.surfaces.split(",")
