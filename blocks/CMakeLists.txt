@@ -6,6 +6,7 @@ skidflow_layer(skidflow_blocks
     block_docs.cpp
     table_data.cpp
     function.cpp
+    switching_expression.cpp
     sources/constant.cpp
     sources/clock.cpp
     sources/step.cpp

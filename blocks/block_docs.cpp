@@ -15,16 +15,22 @@ const std::vector<BlockTypeDoc> kDocs = {
        "(README \"Diagrams and cases\"); proved dimensionally consistent with out's unit unless \"unchecked\". "
        "abs, sign, min, max, clamp and comparisons inside it are evaluated as written, not located: a kink or "
        "jump inside a step is left to the step-size control (a fixed rk4 step straddles it); to have the solver "
-       "locate a switch, write it as a switching function or a relay"},
+       "locate a switch, make the block switching or use a relay"},
       {"switching", "true or false", "false",
-       "with an expression 'p < q ? a : b' (also <=, >, >=): the branch is a mode, changed between steps where "
-       "p - q changes sign, and located by root-finding under cvode"}}},
+       "each comparison (< <= > >=), sign, abs, min, max and clamp in expr becomes a mode: within a step it keeps "
+       "the branch chosen (a comparison its truth, sign and abs the sign of their argument, min and max the "
+       "argument taken, pairwise left to right, clamp below, inside or above), and every solver ends the step "
+       "where its switching function changes sign (p - q, the argument, a - b, x - lo and x - hi), where the "
+       "branch is chosen anew; == and != are refused (no crossing to locate), floor and ceil stay as written"}}},
     {"integrator", "out = initial + integral of in dt", "one state; out depends on the state only, so it closes loops",
      {{"in", "signal (out's unit per second)", nullptr, "the rate integrated"},
       {"initial", "constant (out's unit)", "0", "the state at the start (a case's \"initial\" overrides it)"}}},
     {"limited_integrator", "out = integral of in dt, held in [lower, upper]",
-     "one state and one mode: on a limit the rate is gated to zero while in pushes outward; the limit is taken and "
-     "let go between steps (inside a step the state may overshoot, and is put back)",
+     "one state and one mode. out is the state clamped to [lower, upper] in every evaluation, the solvers' stages "
+     "included. Free, the state integrates in, and the instant it reaches a limit is located by every solver (a "
+     "switching function, the state's distance to the limit) and the step ends there; held, the rate is zero while "
+     "in pushes outward (the state stays on the limit) and is in again as soon as in turns back, without a located "
+     "event (the rate is continuous there); the mode is free again once the state has left the limit",
      {{"in", "signal (out's unit per second)", nullptr, "the rate integrated"},
       {"initial", "constant (out's unit)", "0", "the state at the start, inside [lower, upper]"},
       {"lower", "constant (out's unit)", "no lower limit", "the lower limit"},
@@ -54,10 +60,10 @@ const std::vector<BlockTypeDoc> kDocs = {
       {"lower", "constant (out's unit)", nullptr, "the zone's lower edge"},
       {"upper", "constant (out's unit)", nullptr, "the zone's upper edge, above lower"}}},
     {"relay", "out = on_value once in >= on_above, off_value once in <= off_below, else as before",
-     "one mode; out depends on the mode only; under cvode the switching is located by root-finding",
+     "one mode; out depends on the mode only; every solver locates the switching (the step ends there)",
      {{"in", "signal", nullptr, "the input compared"},
       {"on_above", "constant (in's unit)", nullptr, "switches on at or above this"},
-      {"off_below", "constant (in's unit)", nullptr, "switches off at or below this; below on_above (the hysteresis)"},
+      {"off_below", "constant (in's unit)", nullptr, "switches off at or below this; not above on_above (equal: no hysteresis)"},
       {"on_value", "constant (out's unit)", nullptr, "the output when on"},
       {"off_value", "constant (out's unit)", nullptr, "the output when off"},
       {"initial", "\"on\" or \"off\"", "\"off\"", "the state at the start"}}},

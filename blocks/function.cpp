@@ -1,18 +1,14 @@
-// Block type "function". An expression over signals and parameters ("expr"), compiled once at load: one rectangle of the report's flow diagrams.
+// Block type "function". An expression over signals and parameters ("expr"), compiled once at load: one rectangle of the report's flow diagrams; "switching": true makes its comparisons, sign, abs, min, max and clamp modes whose switching the solver locates.
 
 #include "blocks/block_types.h"
 
+#include "blocks/switching_expression.h"
 #include "engine/expr/expression_program.h"
 #include "engine/expr/code_writer.h"
 
 namespace skidflow {
 
 namespace {
-
-bool IsComparison(const ExprNode& n) {
-  return n.kind == ExprNode::Kind::kBinary &&
-         (n.symbol == "<" || n.symbol == "<=" || n.symbol == ">" || n.symbol == ">=");
-}
 
 class FunctionBlock : public Block {
  public:
@@ -21,55 +17,33 @@ class FunctionBlock : public Block {
     program_ = ExpressionProgram(*expression_);
   }
 
-  // A switching block, `p < q ? a : b`: within a step it keeps the branch its mode chose;
-  // the mode changes between steps, where p - q changes sign (located by root-finding under
-  // CVODE), so that no step straddles the jump between the branches.
+  // A switching block (blocks/switching_expression.h): within a step each comparison, sign,
+  // abs, min, max and clamp keeps the branch its mode chose; the modes change between steps,
+  // where a switching function changes sign (located by every solver), so that no step
+  // straddles a jump or a kink.
   void MakeSwitching() {
-    const ExprNode& root = expression_->root();
-    const ExprNode& condition = *root.args[0];
-    condition_ = ExpressionProgram(*expression_, condition);
-    left_ = ExpressionProgram(*expression_, *condition.args[0]);
-    right_ = ExpressionProgram(*expression_, *condition.args[1]);
-    when_true_ = ExpressionProgram(*expression_, *root.args[1]);
-    when_false_ = ExpressionProgram(*expression_, *root.args[2]);
-    switching_ = true;
+    switching_ = std::make_unique<SwitchingExpression>(*expression_);
   }
 
   void CalcOutput(const EvalContext& c) const override {
-    if (!switching_) {
-      c.y[output_slot_] = program_.Evaluate(c.y);
-      return;
-    }
-    // Before the first mode update (the start, the trim) the condition is evaluated live.
-    const double mode = c.m[mode_index_];
-    const double take_true = mode < 0.0 ? condition_.Evaluate(c.y) : mode;
-    c.y[output_slot_] = take_true != 0.0 ? when_true_.Evaluate(c.y) : when_false_.Evaluate(c.y);
+    c.y[output_slot_] = switching_ ? switching_->Evaluate(c.y, c.m + mode_index_) : program_.Evaluate(c.y);
   }
   void EmitOutput(CodeWriter& w) const override {
-    const ExprNode& root = expression_->root();
-    if (!switching_) {
-      w.Statement(w.Y(output_slot_) + " = " + w.Expression(root) + ";");
-      return;
-    }
-    const std::string mode = w.Mode(mode_index_);
-    w.Statement(w.Y(output_slot_) + " = (" + mode + " < 0.0 ? " + w.Expression(*root.args[0]) + " : " +
-                mode + ") != 0.0 ? " + w.Expression(*root.args[1]) + " : " +
-                w.Expression(*root.args[2]) + ";");
+    if (switching_) switching_->Emit(w, mode_index_, w.Y(output_slot_));
+    else w.Statement(w.Y(output_slot_) + " = " + w.Expression(expression_->root()) + ";");
   }
 
-  // One mode when switching: -1 not yet chosen; 1 the true branch; 0 the false branch.
-  int num_modes() const override { return switching_ ? 1 : 0; }
-  void ResetMode(double /*t*/, const double* /*x*/, double* m) const override { m[mode_index_] = -1.0; }
-  bool UpdateMode(double /*t*/, double* /*x*/, const double* y, double* m) const override {
-    if (!switching_) return false;
-    double& mode = m[mode_index_];
-    const double before = mode;
-    mode = condition_.Evaluate(y) != 0.0 ? 1.0 : 0.0;
-    return before >= 0.0 && mode != before;  // the first choice follows the live value
+  // Before the first mode update (the start, the trim) every place is evaluated as written.
+  int num_modes() const override { return switching_ ? switching_->num_modes() : 0; }
+  void ResetMode(double /*t*/, const double* /*x*/, double* m) const override {
+    if (switching_) switching_->Reset(m + mode_index_);
   }
-  int num_roots() const override { return switching_ ? 1 : 0; }
+  bool UpdateMode(double /*t*/, double* /*x*/, const double* y, double* m) const override {
+    return switching_ && switching_->Choose(y, m + mode_index_);  // the first choice follows the live value
+  }
+  int num_roots() const override { return switching_ ? switching_->num_roots() : 0; }
   void Roots(const EvalContext& c, double* g) const override {
-    g[0] = left_.Evaluate(c.y) - right_.Evaluate(c.y);
+    switching_->Roots(c.y, c.m + mode_index_, g);
   }
 
   std::string ExplainNonFinite(const EvalContext& c) const override {
@@ -83,8 +57,7 @@ class FunctionBlock : public Block {
  private:
   std::unique_ptr<Expression> expression_;
   ExpressionProgram program_;
-  bool switching_ = false;
-  ExpressionProgram condition_, left_, right_, when_true_, when_false_;
+  std::unique_ptr<SwitchingExpression> switching_;
 };
 
 }  // namespace
@@ -101,10 +74,9 @@ std::unique_ptr<Block> MakeFunctionBlock(BlockBuilder& builder) {
   if (!expression) return nullptr;
   std::string text = expression->text();
   if (switching) {
-    const ExprNode& root = expression->root();
-    if (root.kind != ExprNode::Kind::kConditional || !IsComparison(*root.args[0])) {
-      builder.Problem("switching", "a switching block's expression must be a comparison choosing "
-                                   "between two branches, 'p < q ? a : b' (also <=, >, >=)");
+    std::string refusal = SwitchingExpression::Refusal(expression->root());
+    if (!refusal.empty()) {
+      builder.Problem("switching", refusal);
       return nullptr;
     }
   }

@@ -59,11 +59,13 @@ add_executable(skidflow_tests
   blocks/sources_test.cpp
   blocks/function_test.cpp
   blocks/integrators_test.cpp
+  blocks/limit_location_test.cpp
   blocks/optional_bounds_test.cpp
   blocks/block_docs_test.cpp
   blocks/lookup_test.cpp
   blocks/nonlinear_test.cpp
   blocks/switching_test.cpp
+  blocks/switching_location_test.cpp
   tools/cli_test.cpp
   tools/diagram_dot_test.cpp
   tools/diagram_linearize_test.cpp

@@ -1,5 +1,4 @@
-// Block type "limited_integrator". An integrator held between "lower" and "upper": at a limit the derivative is gated to zero while the input pushes outward, as Modelica's LimIntegrator does; the limit is taken and released only between steps. A bound left out is no bound.
-
+// Block type "limited_integrator". An integrator held between "lower" and "upper" (a bound left out is no bound), with Simulink's semantics: the output is the state clamped to the limits in every evaluation, stages included; free, the state integrates its input, and the instant it reaches a limit is a switching function's root, located by every solver; held there, its rate is zero while the input pushes outward, and it leaves as soon as the input turns back.
 #include "blocks/block_types.h"
 
 #include <limits>
@@ -24,7 +23,8 @@ class LimitedIntegratorBlock : public Block {
     c.y[output_slot_] = kernels::Clamp(c.x[state_index_], lower_, upper_);
   }
   void CalcDerivative(const EvalContext& c) const override {
-    c.xdot[state_index_] = kernels::GatedRate(c.y[inputs_[0].slot], c.m[mode_index_]);
+    c.xdot[state_index_] =
+        kernels::GatedRate(c.y[inputs_[0].slot], c.x[state_index_], lower_, upper_, c.m[mode_index_]);
   }
   void EmitOutput(CodeWriter& w) const override {
     w.Statement(w.Y(output_slot_) + " = kernels::Clamp(" + w.X(state_index_) + ", " +
@@ -32,21 +32,32 @@ class LimitedIntegratorBlock : public Block {
   }
   void EmitDerivative(CodeWriter& w) const override {
     w.Statement(w.Xdot(state_index_) + " = kernels::GatedRate(" + w.Y(inputs_[0].slot) + ", " +
+                w.X(state_index_) + ", " + w.Constant(lower_) + ", " + w.Constant(upper_) + ", " +
                 w.Mode(mode_index_) + ");");
   }
   void InitialState(double* x) const override { x[0] = initial_; }
   bool takes_initial_value() const override { return true; }
-  // No switching functions: held on a limit by an input that tends to zero (a decaying
-  // rate), the sign of the input flickers with rounding, and a solver locating each flicker
-  // would chatter; the limit is taken and let go between steps.
+  // Free, one switching function per bound, the state's distance to it: the solver ends the
+  // step where the state reaches the limit, and UpdateMode takes it. Held on a limit, that
+  // bound's function is a constant: the input that lets go crosses zero continuously (the
+  // rate is continuous there), and an input that tends to zero while held (a decaying rate)
+  // flickers in sign with rounding, which a located release would follow step by step. A
+  // state that leaves and comes back to its limit within a held mode is gated in the stage
+  // itself (GatedRate reads the state), at a rate that has just crossed zero.
+  int num_roots() const override { return 2; }
+  void Roots(const EvalContext& c, double* g) const override {
+    const double x = c.x[state_index_], gate = c.m[mode_index_];
+    g[0] = gate < 0.0 || lower_ == -kNone ? 1.0 : x - lower_;
+    g[1] = gate > 0.0 || upper_ == kNone ? 1.0 : upper_ - x;
+  }
   void ResetMode(double /*t*/, const double* x, double* m) const override {
     const double initial = x[state_index_];
     m[mode_index_] = initial >= upper_ ? kUpper : (initial <= lower_ ? kLower : kFree);
   }
 
-  // Takes a limit when the state has reached it and the input pushes outward; releases it
-  // when the input turns back. A state that overshot inside the last step is put back on
-  // the limit it crossed.
+  // Takes a limit when the state has reached it (at the located root) and the input pushes
+  // outward; releases it once the state has left it. A state found beyond its limit (a root
+  // located a rounding past it, a hold's last stage) is put back on the limit.
   bool UpdateMode(double /*t*/, double* x, const double* y, double* m) const override {
     double& state = x[state_index_];
     double u = y[inputs_[0].slot];
@@ -68,6 +79,7 @@ class LimitedIntegratorBlock : public Block {
 
  private:
   static constexpr double kFree = 0.0, kLower = -1.0, kUpper = 1.0;
+  static constexpr double kNone = std::numeric_limits<double>::infinity();
   double initial_, lower_, upper_;
 };
 }  // namespace
@@ -76,9 +88,9 @@ std::unique_ptr<Block> MakeLimitedIntegratorBlock(BlockBuilder& builder) {
   builder.AllowKeys({"in", "initial", "lower", "upper"});
   const Unit& unit = builder.output_unit();
   double initial = builder.Constant("initial", unit, false, 0.0);
-  const double kNone = std::numeric_limits<double>::infinity();
-  double lower = builder.Constant("lower", unit, false, -kNone);
-  double upper = builder.Constant("upper", unit, false, kNone);
+  const double none = std::numeric_limits<double>::infinity();
+  double lower = builder.Constant("lower", unit, false, -none);
+  double upper = builder.Constant("upper", unit, false, none);
   if (!(lower < upper))
     builder.Problem("upper", "the upper limit must be above the lower limit");
   else if (initial < lower || initial > upper)

@@ -1,4 +1,4 @@
-// Block type "relay". A relay with hysteresis: switches on when "in" >= "on_above", off when "in" <= "off_below", only between steps; its output depends on its mode only.
+// Block type "relay". A relay with hysteresis (none if "on_above" equals "off_below"): switches on when "in" >= "on_above", off when "in" <= "off_below", between steps, at the instant every solver locates; its output depends on its mode only.
 
 #include "blocks/block_types.h"
 
@@ -64,8 +64,8 @@ std::unique_ptr<Block> MakeRelayBlock(BlockBuilder& builder) {
   if (have_input) {
     double on_above = builder.Constant("on_above", in_unit, true, 0.0);
     double off_below = builder.Constant("off_below", in_unit, true, 0.0);
-    if (!(on_above > off_below))
-      builder.Problem("off_below", "the relay's hysteresis needs off_below below on_above");
+    if (!(on_above >= off_below))  // equal: no hysteresis, a comparator
+      builder.Problem("off_below", "the relay's off_below must not lie above on_above (its hysteresis)");
     double on_value = builder.Constant("on_value", builder.output_unit(), true, 0.0);
     double off_value = builder.Constant("off_value", builder.output_unit(), true, 0.0);
     block->Configure(on_above, off_below, on_value, off_value, initial == "on");

@@ -4,6 +4,7 @@ skidflow_layer(skidflow_solvers
     registry.cpp
     rk4.cpp
     dopri5.cpp
+    event_locator.cpp
     cvode/cvode_stepper.cpp
     cvode/small_lu_solver.cpp
     cvode/compiled_sundials_kernels.cpp

@@ -28,7 +28,7 @@ constexpr double kSafety = 0.9, kMinFactor = 0.2, kMaxFactor = 10.0;
 
 Dopri5Stepper::Dopri5Stepper(const StepperSettings& settings, int size)
     : settings_(settings), k2_(size), k3_(size), k4_(size), k5_(size), k6_(size), k7_(size),
-      stage_(size), x5_(size), error_(size) {}
+      stage_(size), x5_(size), error_(size), events_(size) {}
 
 double Dopri5Stepper::ErrorNorm(const std::vector<double>& x0, const std::vector<double>& x1) const {
   double sum = 0.0;
@@ -76,6 +76,8 @@ void Dopri5Stepper::Step(OdeSystem& system, double& t, std::vector<double>& x,
   const std::size_t n = x.size();
   const double h_max = settings_.max_step > 0.0 ? settings_.max_step : std::numeric_limits<double>::infinity();
   if (h_ <= 0.0) h_ = settings_.dt > 0.0 ? std::min(settings_.dt, h_max) : InitialStep(system, t, x, f, std::min(h_max, t_limit - t));
+  const bool events = system.num_roots() > 0;
+  if (events) events_.Start(system, t, x, stats_);
   bool rejected_before = false;
   for (;;) {
     double h = std::min(h_, h_max);
@@ -102,7 +104,7 @@ void Dopri5Stepper::Step(OdeSystem& system, double& t, std::vector<double>& x,
     for (std::size_t i = 0; i < n; ++i)
       x5_[i] = x[i] + h * (b1 * k1[i] + b3 * k3_[i] + b4 * k4_[i] + b5 * k5_[i] + b6 * k6_[i]);
     const double t_new = to_limit ? t_limit : t + h;
-    system.Derivative(t_new, x5_.data(), k7_.data());
+    events_.EvaluateEnd(system, t_new, x5_.data(), k7_.data());
     stats_.evaluations += 6;
     for (std::size_t i = 0; i < n; ++i)
       error_[i] = h * (e1 * k1[i] + e3 * k3_[i] + e4 * k4_[i] + e5 * k5_[i] + e6 * k6_[i] + e7 * k7_[i]);
@@ -111,9 +113,15 @@ void Dopri5Stepper::Step(OdeSystem& system, double& t, std::vector<double>& x,
     double factor = err == 0.0 ? kMaxFactor : std::clamp(kSafety * std::pow(err, -0.2), kMinFactor, kMaxFactor);
     if (err <= 1.0) {
       if (rejected_before) factor = std::min(factor, 1.0);
+      const double t0 = t;
+      if (events) {
+        x0_ = x;
+        f0_ = f;
+      }
       t = t_new;
       x.swap(x5_);
       f.swap(k7_);
+      if (events) events_.Locate(system, t0, x0_, f0_, t, x, f, stats_);
       // A step cut short by the limit says nothing about the step the error allows.
       h_ = to_limit ? std::max(h_, h * factor) : h * factor;
       ++stats_.steps;

@@ -1,6 +1,8 @@
-// Classical fourth-order Runge-Kutta with a fixed step.
+// Classical fourth-order Runge-Kutta with a fixed step, cut short at a switching root
+// (engine/solvers/event_locator.h); the steps after it count from there.
 #pragma once
 
+#include "engine/solvers/event_locator.h"
 #include "engine/solvers/stepper.h"
 
 namespace skidflow {
@@ -10,6 +12,7 @@ class Rk4Stepper : public Stepper {
   Rk4Stepper(double dt, int size);
   void Step(OdeSystem& system, double& t, std::vector<double>& x, std::vector<double>& f,
             double t_limit) override;
+  void Restart() override { events_.Forget(); }
 
  private:
   double dt_;
@@ -17,7 +20,8 @@ class Rk4Stepper : public Stepper {
   // breakpoint), so that rounding does not accumulate in t.
   double t_base_ = 0.0, t_last_ = 0.0;
   long k_ = 0;
-  std::vector<double> k2_, k3_, k4_, stage_;
+  std::vector<double> k2_, k3_, k4_, stage_, x0_, f0_;
+  EventLocator events_;  // a step across a switching root ends at the root
 };
 
 }  // namespace skidflow

@@ -51,7 +51,7 @@ TEST_CASE("a switching block needs a comparison choosing between two branches", 
     return R"({"id": "r", "type": "function", "out": "R", "unit": "1", "expr": ")" + expr +
            R"(", "switching": )" + switching + "}";
   };
-  std::string not_conditional = LinkErrorOf(DiagramJson(block("abs(U)", "true"), "", input));
+  std::string not_conditional = LinkErrorOf(DiagramJson(block("2*U", "true"), "", input));
   CHECK_THAT(not_conditional, Catch::Contains("/blocks/0/switching"));
   CHECK_THAT(not_conditional, Catch::Contains("'p < q ? a : b'"));
   std::string equality = LinkErrorOf(DiagramJson(block("U == 0 ? 1 : 2", "true"), "", input));
