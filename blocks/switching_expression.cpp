@@ -161,6 +161,16 @@ bool SwitchingExpression::Choose(const double* y, double* m) const {
       default: branch = a[0] < a[1] ? 0.0 : (a[0] > a[2] ? 2.0 : 1.0); break;
     }
     double& mode = m[n.mode];
+    // Exactly on the switching point (a root located onto it, in exact arithmetic) the place
+    // takes the other branch, the one the crossing leads into: kept, its function would
+    // start the next step at zero, where no crossing is seen.
+    if (mode >= 0.0) {
+      if ((n.kind == Kind::kCompare || n.kind == Kind::kMin || n.kind == Kind::kMax) && a[0] == a[1]) branch = 1.0 - mode;
+      else if (n.kind == Kind::kAbs && a[0] == 0.0) branch = 1.0 - mode;
+      else if (n.kind == Kind::kSign && a[0] == 0.0 && mode != 1.0) branch = 2.0 - mode;
+      else if (n.kind == Kind::kClamp && a[0] == a[1] && mode != 2.0) branch = 1.0 - mode;
+      else if (n.kind == Kind::kClamp && a[0] == a[2] && mode != 0.0) branch = 3.0 - mode;
+    }
     changed = changed || (mode >= 0.0 && mode != branch);
     mode = branch;
   }

@@ -23,8 +23,7 @@ class LimitedIntegratorBlock : public Block {
     c.y[output_slot_] = kernels::Clamp(c.x[state_index_], lower_, upper_);
   }
   void CalcDerivative(const EvalContext& c) const override {
-    c.xdot[state_index_] =
-        kernels::GatedRate(c.y[inputs_[0].slot], c.x[state_index_], lower_, upper_, c.m[mode_index_]);
+    c.xdot[state_index_] = kernels::GatedRate(c.y[inputs_[0].slot], c.m[mode_index_]);
   }
   void EmitOutput(CodeWriter& w) const override {
     w.Statement(w.Y(output_slot_) + " = kernels::Clamp(" + w.X(state_index_) + ", " +
@@ -32,7 +31,6 @@ class LimitedIntegratorBlock : public Block {
   }
   void EmitDerivative(CodeWriter& w) const override {
     w.Statement(w.Xdot(state_index_) + " = kernels::GatedRate(" + w.Y(inputs_[0].slot) + ", " +
-                w.X(state_index_) + ", " + w.Constant(lower_) + ", " + w.Constant(upper_) + ", " +
                 w.Mode(mode_index_) + ");");
   }
   void InitialState(double* x) const override { x[0] = initial_; }
@@ -41,9 +39,11 @@ class LimitedIntegratorBlock : public Block {
   // step where the state reaches the limit, and UpdateMode takes it. Held on a limit, that
   // bound's function is a constant: the input that lets go crosses zero continuously (the
   // rate is continuous there), and an input that tends to zero while held (a decaying rate)
-  // flickers in sign with rounding, which a located release would follow step by step. A
-  // state that leaves and comes back to its limit within a held mode is gated in the stage
-  // itself (GatedRate reads the state), at a rate that has just crossed zero.
+  // flickers in sign with rounding, which a located release would follow step by step. The
+  // gate reads the mode and the input only, not the state, so that the rate is smooth in the
+  // state (a linearization about a held limit differences it): a state let go and pushed
+  // back within one step stays where it turned until the step's end, where it is free again
+  // and its return to the limit is located.
   int num_roots() const override { return 2; }
   void Roots(const EvalContext& c, double* g) const override {
     const double x = c.x[state_index_], gate = c.m[mode_index_];

@@ -65,7 +65,7 @@ std::unique_ptr<Block> MakeRelayBlock(BlockBuilder& builder) {
     double on_above = builder.Constant("on_above", in_unit, true, 0.0);
     double off_below = builder.Constant("off_below", in_unit, true, 0.0);
     if (!(on_above >= off_below))  // equal: no hysteresis, a comparator
-      builder.Problem("off_below", "the relay's off_below must not lie above on_above (its hysteresis)");
+      builder.Problem("off_below", "the relay's hysteresis needs off_below below on_above, or equal to it for none");
     double on_value = builder.Constant("on_value", builder.output_unit(), true, 0.0);
     double off_value = builder.Constant("off_value", builder.output_unit(), true, 0.0);
     block->Configure(on_above, off_below, on_value, off_value, initial == "on");

@@ -74,11 +74,10 @@ inline double Ramp(double t, double start, double duration, double from, double 
   return from + (to - from) * s;
 }
 
-// A limited integrator's rate: its input, or zero while held (gate +1 upper, -1 lower,
-// 0 free) with the state on or beyond that limit and the input pushing against it. Free, the
-// rate is the input whatever the state, so that it is smooth until the limit is located.
-inline double GatedRate(double u, double x, double lower, double upper, double gate) {
-  bool held = (gate > 0.0 && x >= upper && u > 0.0) || (gate < 0.0 && x <= lower && u < 0.0);
+// A limited integrator's rate: its input, or zero while held on a limit (gate +1 upper,
+// -1 lower, 0 free) that the input pushes against.
+inline double GatedRate(double u, double gate) {
+  bool held = (gate > 0.0 && u > 0.0) || (gate < 0.0 && u < 0.0);
   return held ? 0.0 : u;
 }
 

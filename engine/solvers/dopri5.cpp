@@ -73,11 +73,31 @@ double Dopri5Stepper::InitialStep(OdeSystem& system, double t, const std::vector
 
 void Dopri5Stepper::Step(OdeSystem& system, double& t, std::vector<double>& x,
                          std::vector<double>& f, double t_limit) {
+  if (system.num_roots() == 0) {
+    Advance(system, t, x, f, t_limit);
+    return;
+  }
+  events_.Start(system, t, x, stats_);
+  const double t0 = t;
+  x0_ = x;
+  f0_ = f;
+  Advance(system, t, x, f, t_limit);
+  double t_root = t;
+  for (int pass = 0; pass < EventLocator::kPasses && events_.Locate(system, t0, x0_, f0_, t, x, f, stats_, t_root);
+       ++pass) {
+    t = t0;
+    x = x0_;
+    f = f0_;
+    Advance(system, t, x, f, t_root);
+    if (pass == 0) ++stats_.root_returns;
+  }
+}
+
+void Dopri5Stepper::Advance(OdeSystem& system, double& t, std::vector<double>& x,
+                            std::vector<double>& f, double t_limit) {
   const std::size_t n = x.size();
   const double h_max = settings_.max_step > 0.0 ? settings_.max_step : std::numeric_limits<double>::infinity();
   if (h_ <= 0.0) h_ = settings_.dt > 0.0 ? std::min(settings_.dt, h_max) : InitialStep(system, t, x, f, std::min(h_max, t_limit - t));
-  const bool events = system.num_roots() > 0;
-  if (events) events_.Start(system, t, x, stats_);
   bool rejected_before = false;
   for (;;) {
     double h = std::min(h_, h_max);
@@ -113,15 +133,9 @@ void Dopri5Stepper::Step(OdeSystem& system, double& t, std::vector<double>& x,
     double factor = err == 0.0 ? kMaxFactor : std::clamp(kSafety * std::pow(err, -0.2), kMinFactor, kMaxFactor);
     if (err <= 1.0) {
       if (rejected_before) factor = std::min(factor, 1.0);
-      const double t0 = t;
-      if (events) {
-        x0_ = x;
-        f0_ = f;
-      }
       t = t_new;
       x.swap(x5_);
       f.swap(k7_);
-      if (events) events_.Locate(system, t0, x0_, f0_, t, x, f, stats_);
       // A step cut short by the limit says nothing about the step the error allows.
       h_ = to_limit ? std::max(h_, h * factor) : h * factor;
       ++stats_.steps;

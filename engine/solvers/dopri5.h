@@ -19,6 +19,8 @@ class Dopri5Stepper : public Stepper {
   }
 
  private:
+  // One accepted step to t_limit at the latest.
+  void Advance(OdeSystem& system, double& t, std::vector<double>& x, std::vector<double>& f, double t_limit);
   double InitialStep(OdeSystem& system, double t, const std::vector<double>& x,
                      const std::vector<double>& f, double h_max);
   double ErrorNorm(const std::vector<double>& x0, const std::vector<double>& x1) const;

@@ -46,8 +46,8 @@ void EventLocator::Interpolate(double t, double t0, double t1, const std::vector
 }
 
 bool EventLocator::Locate(OdeSystem& system, double t0, const std::vector<double>& x0,
-                          const std::vector<double>& f0, double& t1, std::vector<double>& x1,
-                          std::vector<double>& f1, StepperStats& stats) {
+                          const std::vector<double>& f0, double t1, const std::vector<double>& x1,
+                          std::vector<double>& f1, StepperStats& stats, double& t_root) {
   const std::size_t roots = g_start_.size();
   if (system.num_roots() == 0 || roots == 0) return false;
   bool any = false;
@@ -57,7 +57,6 @@ bool EventLocator::Locate(OdeSystem& system, double t0, const std::vector<double
   double lo = t0, hi = t1;
   std::vector<double> g_lo = g_start_;
   g_root_ = g_end_;
-  x_root_ = x1;
   const double tolerance = 100.0 * std::numeric_limits<double>::epsilon() * (std::abs(t1) + std::abs(t1 - t0));
   // Illinois: the end kept twice running has its values halved in the secant.
   double weight_lo = 1.0, weight_hi = 1.0;
@@ -82,7 +81,6 @@ bool EventLocator::Locate(OdeSystem& system, double t0, const std::vector<double
     if (changed) {
       hi = t;
       g_root_ = g_mid_;
-      x_root_ = x_mid_;
       weight_lo = last_moved == 1 ? 0.5 * weight_lo : 1.0;
       weight_hi = 1.0;
       last_moved = 1;
@@ -94,13 +92,13 @@ bool EventLocator::Locate(OdeSystem& system, double t0, const std::vector<double
       last_moved = -1;
     }
   }
-  ++stats.root_returns;
-  if (hi == t1) return false;  // the first change is at the step's end: the step stands
-  t1 = hi;
-  x1 = x_root_;
+  t_root = hi;
+  if (hi < t1) return true;
+  // The first change is at the step's end: the step stands, and the model's values are again
+  // those of its end.
   EvaluateEnd(system, t1, x1.data(), f1.data());
   ++stats.evaluations;
-  return true;
+  return false;
 }
 
 }  // namespace skidflow

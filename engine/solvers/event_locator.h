@@ -1,10 +1,14 @@
 // Locating the switching functions' roots inside a step, for the explicit steppers (rk4,
-// dopri5), as CVODE's root-finder does for cvode (OdeSystem::Roots, Block::Roots): a step
-// across which a function changes sign is cut back to the first instant one does, found by
-// the Illinois variant of regula falsi on the step's cubic Hermite interpolant, to within
-// 100 units of rounding of the time (CVODE's own root tolerance). The step then ends there,
-// just past the root (where the function has changed sign, as CVODE reports a root), so that
-// the simulation's mode update sees the crossing and switches at it.
+// dopri5), as CVODE's root-finder does for cvode (OdeSystem::Roots, Block::Roots): in a step
+// across which a function changes sign, the first instant one does is found by the Illinois
+// variant of regula falsi on the step's cubic Hermite interpolant, to within 100 units of
+// rounding of the time (CVODE's own root tolerance), just past the root (where the function
+// has changed sign, as CVODE reports a root). The stepper then takes the step again, from
+// its start to that instant, so that the state there is integrated, not interpolated: past
+// the root the step followed the model across a kink or jump (a clamped output, a switched
+// branch), which the interpolant does not resolve. That step ends on the crossing, or a
+// rounding short of it, when the next step finds it at once; the simulation's mode update
+// then switches at it.
 //
 // A function exactly zero at the step's start takes part once it is not (CVODE's rule too):
 // a mode that has just switched at a root does not find it again.
@@ -18,17 +22,21 @@ namespace skidflow {
 
 class EventLocator {
  public:
-  explicit EventLocator(int size) : x_root_(static_cast<std::size_t>(size)), x_mid_(static_cast<std::size_t>(size)) {}
+  explicit EventLocator(int size) : x_mid_(static_cast<std::size_t>(size)) {}
   // A step's last evaluation, at its end (t, x): f there, and the switching functions with it
   // (one model evaluation serves both).
   void EvaluateEnd(OdeSystem& system, double t, const double* x, double* f);
   // Before a step from (t, x): the functions there, kept from the last step's end unless the
   // point has moved or Forget came between.
   void Start(OdeSystem& system, double t, const std::vector<double>& x, StepperStats& stats);
-  // After a step from (t0, x0, f0) to (t1, x1, f1), the last evaluation EvaluateEnd's: if a
-  // function changed sign, moves (t1, x1, f1) back to the first root and returns true.
+  // After a step from (t0, x0, f0) to (t1, x1, f1), the last evaluation EvaluateEnd's: whether
+  // a function changed sign inside it, before t1, and the first root, t_root. If not, the
+  // model's values are left those of the end (evaluated again, and f1, if roots were sought).
   bool Locate(OdeSystem& system, double t0, const std::vector<double>& x0, const std::vector<double>& f0,
-              double& t1, std::vector<double>& x1, std::vector<double>& f1, StepperStats& stats);
+              double t1, const std::vector<double>& x1, std::vector<double>& f1, StepperStats& stats,
+              double& t_root);
+  // How many times a step is taken again to end on a root before it is kept as it is.
+  static constexpr int kPasses = 3;
   // After a mode change (the functions are others) or a moved state.
   void Forget() { end_valid_ = false; }
 
@@ -36,7 +44,7 @@ class EventLocator {
   void Interpolate(double t, double t0, double t1, const std::vector<double>& x0, const std::vector<double>& f0,
                    const std::vector<double>& x1, const std::vector<double>& f1, std::vector<double>& out) const;
   std::vector<double> g_start_, g_end_, g_mid_, g_root_;
-  std::vector<double> x_root_, x_mid_;
+  std::vector<double> x_mid_;
   double t_end_ = 0.0;
   std::vector<double> x_end_;
   bool end_valid_ = false;  // g_end_ holds the functions at (t_end_, x_end_)

@@ -21,12 +21,12 @@ const double kLimitTime = 2.0 * std::log(3.5);
 const double kStoppedDistance = 20.0 - 4.0 * kLimitTime;
 
 std::string BodyDiagram(const std::string& force_after) {
-  return DiagramJson(R"(
-    {"id": "f", "type": "step", "out": "F", "unit": "1/s", "time": 4, "before": -2, "after": )" + force_after + R"(},
+  return DiagramJson(R"json(
+    {"id": "f", "type": "step", "out": "F", "unit": "1/s", "time": 4, "before": -2, "after": )json" + force_after + R"json(},
     {"id": "a", "type": "function", "out": "VD", "unit": "1/s", "expr": "F - 0.5[1/s]*V"},
     {"id": "v", "type": "limited_integrator", "out": "V", "unit": "1", "in": "VD", "lower": 0, "initial": 10},
     {"id": "x", "type": "integrator", "out": "X", "unit": "s", "in": "V", "initial": 0},
-    {"id": "r", "type": "function", "out": "RS", "unit": "1", "expr": "sqrt(V)"})");
+    {"id": "r", "type": "function", "out": "RS", "unit": "1", "expr": "sqrt(V)"})json");
 }
 
 RunSettings Solver(const std::string& solver) {

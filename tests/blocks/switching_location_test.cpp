@@ -29,10 +29,10 @@ RunSettings Solver(const std::string& solver, double t_end) {
 
 // Z = integral of R from 0, R = expr of the clock T, switching.
 std::string Integrand(const std::string& expr) {
-  return DiagramJson(R"(
+  return DiagramJson(R"json(
     {"id": "t", "type": "clock", "out": "T", "unit": "s"},
-    {"id": "r", "type": "function", "out": "R", "unit": "1", "expr": ")" + expr + R"(", "switching": true},
-    {"id": "z", "type": "integrator", "out": "Z", "unit": "s", "in": "R", "initial": 0})");
+    {"id": "r", "type": "function", "out": "R", "unit": "1", "expr": ")json" + expr + R"json(", "switching": true},
+    {"id": "z", "type": "integrator", "out": "Z", "unit": "s", "in": "R", "initial": 0})json");
 }
 
 RunResult RunEveryStep(const std::string& json, const RunSettings& run) {
@@ -104,12 +104,12 @@ TEST_CASE("comparisons joined by && in a switching function switch at each thres
 
 TEST_CASE("a relay without hysteresis is a comparator located by every solver", "[blocks][switching]") {
   // On while sin(t) >= 1/2, from pi/6 to 5 pi/6: Z(pi) = 2 pi/3.
-  std::string json = DiagramJson(R"(
+  std::string json = DiagramJson(R"json(
     {"id": "t", "type": "clock", "out": "T", "unit": "s"},
     {"id": "s", "type": "function", "out": "S", "unit": "1", "expr": "sin(T*1[1/s])"},
     {"id": "r", "type": "relay", "out": "R", "unit": "1", "in": "S", "on_above": 0.5, "off_below": 0.5,
      "on_value": 1, "off_value": 0},
-    {"id": "z", "type": "integrator", "out": "Z", "unit": "s", "in": "R", "initial": 0})");
+    {"id": "z", "type": "integrator", "out": "Z", "unit": "s", "in": "R", "initial": 0})json");
   for (const std::string solver : {"rk4", "dopri5", "cvode"}) {
     INFO(solver);
     RunResult r = RunEveryStep(json, Solver(solver, M_PI));
