@@ -28,7 +28,7 @@ constexpr double kSafety = 0.9, kMinFactor = 0.2, kMaxFactor = 10.0;
 
 Dopri5Stepper::Dopri5Stepper(const StepperSettings& settings, int size)
     : settings_(settings), k2_(size), k3_(size), k4_(size), k5_(size), k6_(size), k7_(size),
-      stage_(size), x5_(size), error_(size) {}
+      stage_(size), x5_(size), error_(size), events_(size) {}
 
 double Dopri5Stepper::ErrorNorm(const std::vector<double>& x0, const std::vector<double>& x1) const {
   double sum = 0.0;
@@ -73,6 +73,28 @@ double Dopri5Stepper::InitialStep(OdeSystem& system, double t, const std::vector
 
 void Dopri5Stepper::Step(OdeSystem& system, double& t, std::vector<double>& x,
                          std::vector<double>& f, double t_limit) {
+  if (system.num_roots() == 0) {
+    Advance(system, t, x, f, t_limit);
+    return;
+  }
+  events_.Start(system, t, x, stats_);
+  const double t0 = t;
+  x0_ = x;
+  f0_ = f;
+  Advance(system, t, x, f, t_limit);
+  double t_root = t;
+  for (int pass = 0; pass < EventLocator::kPasses && events_.Locate(system, t0, x0_, f0_, t, x, f, stats_, t_root);
+       ++pass) {
+    t = t0;
+    x = x0_;
+    f = f0_;
+    Advance(system, t, x, f, t_root);
+    if (pass == 0) ++stats_.root_returns;
+  }
+}
+
+void Dopri5Stepper::Advance(OdeSystem& system, double& t, std::vector<double>& x,
+                            std::vector<double>& f, double t_limit) {
   const std::size_t n = x.size();
   const double h_max = settings_.max_step > 0.0 ? settings_.max_step : std::numeric_limits<double>::infinity();
   if (h_ <= 0.0) h_ = settings_.dt > 0.0 ? std::min(settings_.dt, h_max) : InitialStep(system, t, x, f, std::min(h_max, t_limit - t));
@@ -102,7 +124,7 @@ void Dopri5Stepper::Step(OdeSystem& system, double& t, std::vector<double>& x,
     for (std::size_t i = 0; i < n; ++i)
       x5_[i] = x[i] + h * (b1 * k1[i] + b3 * k3_[i] + b4 * k4_[i] + b5 * k5_[i] + b6 * k6_[i]);
     const double t_new = to_limit ? t_limit : t + h;
-    system.Derivative(t_new, x5_.data(), k7_.data());
+    events_.EvaluateEnd(system, t_new, x5_.data(), k7_.data());
     stats_.evaluations += 6;
     for (std::size_t i = 0; i < n; ++i)
       error_[i] = h * (e1 * k1[i] + e3 * k3_[i] + e4 * k4_[i] + e5 * k5_[i] + e6 * k6_[i] + e7 * k7_[i]);
