@@ -55,6 +55,7 @@ add_executable(skidflow_tests
   cases/f111_3dof_test.cpp
   cases/f111_6dof_test.cpp
   diagrams/gear_walk_test.cpp
+  diagrams/gear_torsion_test.cpp
   diagrams/airplane_3dof_test.cpp
   blocks/sources_test.cpp
   blocks/function_test.cpp
