@@ -7,6 +7,7 @@
 //  - the default F-111 stop end to end, both ways, with its real-time factor, steps and
 //    evaluations (the native code is built before the clock starts, as in diagram_run).
 #include <benchmark/benchmark.h>
+#include <ctime>
 
 #include <string>
 #include <vector>
@@ -111,14 +112,22 @@ void BM_F111Derivative(benchmark::State& state) {
 BENCHMARK(BM_F111Derivative)->ArgName("native")->Arg(0)->Arg(1);
 
 // Runs a case's stop once per iteration and reports the last run: its real-time factor, steps,
-// rejected steps, derivative evaluations and stopping distance (metric DIST).
+// rejected steps, derivative evaluations and stopping distance (metric DIST). The real-time
+// factor is given on the run's wall time and on its processor time (std::clock, the run
+// alone): on a machine shared with other jobs the wall time counts their time too, the
+// processor time much less.
 void RunStop(benchmark::State& state, const Case& c) {
   RunResult last;
+  double cpu_seconds = 0;
   for (auto _ : state) {
     Model model = Link(c);
-    last = Simulation(model, c.run, c.record, c.metrics).Run();
+    Simulation simulation(model, c.run, c.record, c.metrics);
+    const std::clock_t start = std::clock();
+    last = simulation.Run();
+    cpu_seconds = static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
   }
   state.counters["real_time_factor"] = last.t_final / last.wall_seconds;
+  state.counters["cpu_real_time_factor"] = last.t_final / cpu_seconds;
   state.counters["simulated_s"] = last.t_final;
   state.counters["steps"] = static_cast<double>(last.stats.steps);
   state.counters["rejected"] = static_cast<double>(last.stats.rejected);
