@@ -218,7 +218,10 @@ bool InstanceScope::Resolve(const std::string& name, std::vector<std::string>& c
           p.internal = expr.ConstantValue();
       } else {
         problem = "depends on a parameter that could not be resolved";
-        said_at_the_end = chain_too_long_;  // one message for a long chain, not one per link
+        // The parameter it depends on said why; its dependents would only repeat it (one
+        // message for a long chain, not one per link; one for a refused --set, not one per
+        // parameter derived from it).
+        said_at_the_end = true;
       }
     } catch (const ExpressionSyntaxError& e) {
       problem = e.what();
