@@ -17,11 +17,12 @@ using Catch::Matchers::WithinRel;
 namespace {
 
 std::map<std::string, double> MetricsOf6dof(const std::string& variant, const std::vector<std::string>& sets,
-                                            double tolerance_factor = 1.0) {
+                                            double tolerance_factor = 1.0, double t_end = 0) {
   Case c = LoadCase(SourcePath("cases/" + variant + ".json"));
   c.record.signals.clear();
   c.run.rtol *= tolerance_factor;
   c.run.atol *= tolerance_factor;
+  if (t_end > 0) c.run.t_end = t_end;
   LinkOptions options;
   for (const std::string& s : sets) options.overrides.push_back(ParseSetArgument(s));
   Model model = Link(c, options);
@@ -84,6 +85,83 @@ TEST_CASE("6-degree airplane: more drag on the left gear yaws the nose to the le
   CHECK_THAT(eval("3c.6b", {{"V", 0.0}, {"R", 0.1}, {"P", 0.0}, {"HLG", 80.0}}), WithinRel(-2.7, 1e-12));
 }
 
+TEST_CASE("the pilot steers the nose wheel against the heading error and the yaw rate, aiming at the centreline ahead", "[f111_6dof][equations]") {
+  Model p = LinkDiagramFile("diagrams/pilot_steering.json");
+  auto eval = [&](const std::string& id, std::vector<std::pair<std::string, double>> in) {
+    return p.EvaluateBlock(BlockById(p, id), in);
+  };
+  // st.1: 100 in left of the centreline at 1000 in/s, aiming TPRE = 2 s ahead: a heading of
+  // atan(100/2000) to the right.
+  CHECK_THAT(eval("st.1", {{"Y", 100.0}, {"VF", 1000.0}}), WithinRel(-std::atan(0.05), 1e-12));
+  // st.2, the gains by hand: yaw inertia 320,000 slug*ft^2 = 3.84e6 lbf*s^2*in against the nose
+  // tire's yaw power 261 in * 5.7 * 5712 lbf = 8.4977e6 lbf*in/rad, a 2 rad/s loop at damping
+  // 0.7: KPSI = 4*3.84e6/8.4977e6 = 1.8075, KR = 2*0.7*2*3.84e6/8.4977e6 = 1.2653 s.
+  const double power = 261 * 5.7 * 5712, izz = 320000.0 * 12;
+  CHECK_THAT(4 * izz / power, WithinRel(1.8075, 1e-4));
+  CHECK_THAT(eval("st.2", {{"PSI", 0.01}, {"PSIC", 0.0}, {"R", 0.0}}), WithinRel(-0.01 * 4 * izz / power, 1e-12));
+  CHECK_THAT(eval("st.2", {{"PSI", 0.0}, {"PSIC", 0.0}, {"R", 0.01}}), WithinRel(-0.01 * 2 * 0.7 * 2 * izz / power, 1e-12));
+  // Nose-left of the aimed heading: the wheel is turned right.
+  CHECK(eval("st.2", {{"PSI", 0.02}, {"PSIC", 0.01}, {"R", 0.0}}) < 0);
+}
+
+TEST_CASE("the steered nose wheel's forces do the same work in the airplane's axes as in the wheel's", "[f111_6dof][equations]") {
+  Model n = LinkDiagramFile("diagrams/nose_steering.json");
+  auto eval = [&](const std::string& id, std::vector<std::pair<std::string, double>> in) {
+    return n.EvaluateBlock(BlockById(n, id), in);
+  };
+  // Conservation: a rotation by DNW keeps the power, FXN*VF - FYN*VYN = FDW*VXW - FYW*VYW
+  // (forces rearward and to the left, nose_steering.json's notes), at 0.1 rad of steering.
+  const std::vector<std::pair<std::string, double>> in = {{"DNW", 0.1}, {"VF", 3000.0}, {"VYN", 40.0}, {"FDW", 300.0}, {"FYW", -2500.0}};
+  const double vxw = eval("ns.1", in), vyw = eval("ns.2", in), fxn = eval("ns.3", in), fyn = eval("ns.4", in);
+  CHECK_THAT(fxn * 3000.0 - fyn * 40.0, WithinRel(300.0 * vxw + 2500.0 * vyw, 1e-12));
+  // ... and the wheel turned left sees the ground point move right across it: VYW = 40*cos(0.1) - 3000*sin(0.1).
+  CHECK_THAT(vyw, WithinRel(40 * std::cos(0.1) - 3000 * std::sin(0.1), 1e-12));
+}
+
+TEST_CASE("a sliding footprint keeps only the side force its slip vector points, and the gear's side compliance lengthens the relaxation", "[f111_6dof][equations]") {
+  Model t = LinkDiagramFile("diagrams/tire_lateral.json");
+  auto eval = [&](const std::string& id, std::vector<std::pair<std::string, double>> in) {
+    return t.EvaluateBlock(BlockById(t, id), in);
+  };
+  // A locked wheel (SR = 1) slipping at tan(alpha) = 0.05, MUPK*FZ = 0.5*20000 lbf: the friction
+  // along the slip vector (1, 0.05) leaves 10000*0.05/sqrt(1 + 0.0025 + 1e-6) = 499.38 lbf across,
+  // where the ellipse beside its skid drag 8000 lbf would leave sqrt(10000^2 - 8000^2) = 6000.
+  const double fysl = 10000 * 0.05 / std::sqrt(1 + 0.0025 + 1e-6);
+  const std::vector<std::pair<std::string, double>> locked = {{"MUPK", 0.5}, {"FZ", 20000.0}, {"VY", 50.0}, {"VX", 1000.0}, {"SR", 1.0}};
+  CHECK_THAT(eval("4c.2a", locked), WithinRel(fysl, 1e-12));
+  CHECK_THAT(t.EvaluateBlock(BlockById(t, "4c.2"), {{"MUPK", 0.5}, {"FZ", 20000.0}, {"FX", 8000.0}, {"FYCUT", 6000 - fysl}}), WithinRel(fysl, 1e-12));
+  // A rolling wheel (SR = 0) at the same slip angle keeps its capacity to 2e-4 (SREPS's share).
+  CHECK_THAT(eval("4c.2a", {{"MUPK", 0.5}, {"FZ", 20000.0}, {"VY", 50.0}, {"VX", 1000.0}, {"SR", 0.0}}), WithinRel(10000.0, 2e-4));
+  // 4c.4 with the gear's side stiffness KGY = 644 lbm*(2*pi*10 Hz)^2 = 6585 lbf/in in series:
+  // at FZ = 26,500 lbf the relaxation length is SIGY + KCA*FZ/KGY = 23.5 + 22.94 = 46.44 in.
+  const double kgy = 644 / 386.08858 * std::pow(2 * M_PI * 10, 2);
+  CHECK_THAT(kgy, WithinRel(6585.0, 1e-3));
+  CHECK_THAT(eval("4c.4", {{"VX", 100.0}, {"FYSS", 1000.0}, {"FY", 0.0}, {"FZ", 26500.0}}),
+             WithinRel(100 * 1000 / (23.5 + 5.7 * 26500 / kgy), 1e-9));
+  // The footprint moves with the gear's deflection rate FYDOT/KGY.
+  CHECK_THAT(eval("4c.5", {{"VY", 3.0}, {"FYDOT", 6585.0}}), WithinRel(3.0 + 6585.0 / kgy, 1e-9));
+}
+
+TEST_CASE("a crosswind pushes the airplane downwind and the fin turns its nose into the wind", "[f111_6dof][equations]") {
+  Model a = LinkDiagramFile("diagrams/airplane_6dof.json");
+  auto eval = [&](const std::string& id, std::vector<std::pair<std::string, double>> in) {
+    return a.EvaluateBlock(BlockById(a, id), in);
+  };
+  // 140 kt with 20 kt blowing to the left (crosswind.json): the air comes from the right,
+  // VAY = -20 kt = -405.07 in/s, VA = sqrt(2835.52^2 + 405.07^2) = 2864.31 in/s. With
+  // QSC = 0.002377 slug/ft^3 * 525 ft^2 / 2 = 0.0043331 lbf*s^2/in^2, CYB = -0.8, CNB = 0.1 and
+  // BW = 756 in: a side force QSC*VA*CYB*VAY = +4022 lbf (to the left, downwind) and a yawing
+  // moment QSC*VA*BW*CNB*VAY = -3.801e5 lbf*in (nose to the right, into the wind).
+  const double kt = 1852.0 / 3600 / 0.0254, qsc = 0.002377 * 525 / 2 / 144;
+  const double vay = -20 * kt, va = std::hypot(140 * kt, 20 * kt);
+  CHECK_THAT(eval("3c.7a", {{"VA", va}, {"VAY", vay}, {"DR", 0.0}}), WithinRel(qsc * va * 0.8 * 20 * kt, 1e-9));
+  CHECK_THAT(eval("3c.7a", {{"VA", va}, {"VAY", vay}, {"DR", 0.0}}), WithinRel(4022.0, 1e-3));
+  CHECK_THAT(eval("3c.7c", {{"VA", va}, {"VAY", vay}, {"DR", 0.0}, {"R", 0.0}}), WithinRel(-3.801e5, 1e-3));
+  // The rudder against it: 0.07 per rad of rudder, QSC*VA^2*BW*CNDR*DR at 10 degrees.
+  CHECK_THAT(eval("3c.7c", {{"VA", va}, {"VAY", 0.0}, {"DR", 10 * M_PI / 180}, {"R", 0.0}}),
+             WithinRel(qsc * va * va * 756 * 0.07 * 10 * M_PI / 180, 1e-9));
+}
+
 TEST_CASE("6-degree F-111 on a symmetric dry runway stops as the 3-degree system, with no lateral motion", "[f111_6dof][slow]") {
   const auto six = MetricsOf6dof("f111_6dof/modulated", {});
   Case c = LoadCase(SourcePath("cases/f111_3dof/modulated.json"));
@@ -108,7 +186,8 @@ TEST_CASE("6-degree F-111 on a symmetric dry runway stops as the 3-degree system
 
 TEST_CASE("6-degree F-111 on split friction yaws toward the dry side by the drag difference at the half track", "[f111_6dof][slow]") {
   // Left main on dry, right main and nose on wet (cases/f111_6dof/split_dry_wet.json).
-  const auto m = MetricsOf6dof("f111_6dof/split_dry_wet", {});
+  // The open-loop airplane (the pilot's nose wheel fixed): the moment the pilot must answer.
+  const auto m = MetricsOf6dof("f111_6dof/split_dry_wet", {"steering.PILOT=fixed"});
   INFO("yawing moment " << m.at("NYAW1") << " lbf*ft, hand " << m.at("NHAND1") << " lbf*ft; heading " << m.at("PSIEND") << " deg");
   // The dry tire draws more drag than the wet one: the nose turns to the left (positive).
   CHECK(m.at("NHAND1") > 0);
@@ -143,4 +222,44 @@ TEST_CASE("6-degree F-111: energy closes, the symmetric dry distance is converge
   for (const MetricValue& v : Simulation(model, c.run, c.record, c.metrics).Run().metrics)
     if (v.id == "DIST") tight = v.value;
   CHECK_THAT(tight, WithinRel(dry.at("DIST"), 1e-3));
+}
+
+TEST_CASE("6-degree F-111 on split friction, each controller: the airplane yaws toward the dry side by the drag difference at the half track, and the pilot holds it", "[f111_6dof][slow]") {
+  const std::string variant = GENERATE(as<std::string>{}, "modulated", "no_antiskid", "on_off_electrical", "on_off_mechanical");
+  // Left main on dry, right main and nose on wet; the first 1.5 s (the pressure ramp and the first second of braking).
+  const std::vector<std::string> split = {"right.SURFACE=2", "nose_runway.SURFACE=2"};
+  std::vector<std::string> fixed = split;
+  fixed.push_back("steering.PILOT=fixed");
+  const auto open = MetricsOf6dof("f111_6dof/" + variant, fixed, 1.0, 1.5);
+  const auto held = MetricsOf6dof("f111_6dof/" + variant, split, 1.0, 1.5);
+  INFO(variant << ": yawing moment " << open.at("NYAW1") << " lbf*ft, hand " << open.at("NHAND1") << " lbf*ft; heading at 1.5 s "
+               << open.at("PSIEND") << " deg open loop, " << held.at("PSIEND") << " deg held by the pilot");
+  // The dry tire draws more drag than the wet one, and the nose turns to the left (positive),
+  // with the pilot as without him.
+  CHECK(open.at("NHAND1") > 0);
+  CHECK(open.at("PSIEND") > 0);
+  CHECK(held.at("PSIEND") > 0);
+  // Hand value: while the speed falls the first 2 kt the side forces have not built up and the
+  // yawing moment is the two main tires' drag difference times TRK/2 (the issue's 5 %).
+  CHECK_THAT(open.at("NYAW1"), WithinRel(open.at("NHAND1"), 0.05));
+  // The pilot turns it back: the heading 1.5 s in is less than a third of the open loop's.
+  CHECK(held.at("PSIEND") < open.at("PSIEND") / 3);
+}
+
+TEST_CASE("6-degree F-111 in a 20 kt crosswind: the nose turns into the wind, the airplane drifts downwind, and the pilot keeps it on the runway", "[f111_6dof][slow]") {
+  // cases/f111_6dof/crosswind.json: 20 kt blowing to the left (14 CFR 25.237), dry, modulated.
+  const auto m = MetricsOf6dof("f111_6dof/crosswind", {});
+  INFO("heading to the right " << m.at("PSIR") << " deg, to the left " << m.at("PSIL") << " deg; lateral " << m.at("YLMAX")
+                               << " ft to the left, " << m.at("YMAX") << " ft largest; nose wheel " << m.at("DNWMAX") << " deg");
+  // The fin's weathercock stability turns the nose to the right, into the wind (airplane_6dof.json 3c.7c) ...
+  CHECK(m.at("PSIR") > m.at("PSIL"));
+  // ... and the side force pushes the airplane to the left, downwind (3c.7a).
+  CHECK(m.at("YLMAX") > 0);
+  CHECK(m.at("YLMAX") == m.at("YMAX"));
+  // The pilot keeps both main tires on a 100 ft runway (the CG within 50 ft less the half
+  // track, 5 ft), without the pedal at its stop.
+  CHECK(m.at("YMAX") < 45.0);
+  CHECK(m.at("DNWMAX") < 6.0);
+  // Conservation of energy, the wind's work included in the air's.
+  CHECK(std::abs(m.at("CLOSE")) < 1.0);
 }
