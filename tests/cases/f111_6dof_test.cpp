@@ -1,12 +1,17 @@
 // The F-111 6-degree total system (report Figure 66, cases/f111_6dof/) and its new diagrams
-// (diagrams/airplane_6dof.json, tire_lateral.json): the tire's friction ellipse and cornering
-// at hand points, the airplane's yawing moment at a hand point, the symmetric stop against the
-// 3-degree system's, and split friction's yaw against the hand value from the two drag forces.
-// Expected values are hand calculations, symmetry, or the 3-degree system's run.
+// (diagrams/airplane_6dof.json, tire_lateral.json, pilot_steering.json, nose_steering.json,
+// runway_tracks.json): the tire's friction ellipse, sliding limit, cornering and side
+// compliance, the pilot's gains, the steered wheel's axes, the crosswind's force and moment and
+// the tracks' roughness at hand points; the symmetric stop against the 3-degree system's; split
+// friction's yaw against the hand value from the two drag forces, for each controller; the
+// crosswind stop. Expected values are hand calculations, conservation laws, symmetry, or the
+// 3-degree system's run.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <map>
+#include <tuple>
 
+#include "engine/core/file_access.h"
 #include "tests/test_support.h"
 
 using namespace skidflow;
@@ -160,6 +165,38 @@ TEST_CASE("a crosswind pushes the airplane downwind and the fin turns its nose i
   // The rudder against it: 0.07 per rad of rudder, QSC*VA^2*BW*CNDR*DR at 10 degrees.
   CHECK_THAT(eval("3c.7c", {{"VA", va}, {"VAY", 0.0}, {"DR", 10 * M_PI / 180}, {"R", 0.0}}),
              WithinRel(qsc * va * va * 756 * 0.07 * 10 * M_PI / 180, 1e-9));
+}
+
+TEST_CASE("the three runway tracks have the stated roughness, their slopes are their heights' derivatives, and ROUGH = 0 is flat", "[f111_6dof][equations]") {
+  std::string text = ReadInputFile(SourcePath("diagrams/runway_tracks.json"));
+  const std::string flat = "\"ROUGH\": {\"value\": 0,";
+  REQUIRE(text.find(flat) != std::string::npos);
+  Model zero = LinkDiagramText(text);
+  text.replace(text.find(flat), flat.size(), "\"ROUGH\": {\"value\": 1,");
+  Model rough = LinkDiagramText(text);
+  auto at = [](const Model& m, const std::string& id, const std::string& x, double v) {
+    return m.EvaluateBlock(BlockById(m, id), {{x, v}});
+  };
+  CHECK(at(zero, "9b.1", "XFN", 1234.5) == 0.0);
+  CHECK(at(zero, "9b.3", "XFM", 1234.5) == 0.0);
+  // The spectral representation's variance is the spectrum's integral over the band,
+  // A*(1/W_MIN - 1/W_MAX) = (0.1 in)^2 (tools/runway_tracks.py): sampled every foot over
+  // 20,000 ft (50 of the longest waves), each track's rms is 0.1 in within the sampling's 5 %.
+  for (const std::string id : {"9b.1", "9b.3", "9b.5"}) {
+    const std::string x = id == "9b.1" ? "XFN" : "XFM";
+    double sum = 0;
+    const int n = 20000;
+    for (int i = 0; i < n; ++i) sum += std::pow(at(rough, id, x, 12.0 * i), 2);
+    INFO(id << " rms " << std::sqrt(sum / n) << " in");
+    CHECK_THAT(std::sqrt(sum / n), WithinRel(0.1, 0.05));
+  }
+  // Each slope is its height's derivative (central difference over 0.01 in, error ~1e-8).
+  for (const auto& [h, d, x] : std::vector<std::tuple<std::string, std::string, std::string>>{{"9b.1", "9b.2", "XFN"}, {"9b.3", "9b.4", "XFM"}, {"9b.5", "9b.6", "XFM"}}) {
+    for (double xv : {100.0, 4321.0, 98765.0}) {
+      const double fd = (at(rough, h, x, xv + 0.005) - at(rough, h, x, xv - 0.005)) / 0.01;
+      CHECK_THAT(at(rough, d, x, xv), WithinAbs(fd, 1e-7));
+    }
+  }
 }
 
 TEST_CASE("6-degree F-111 on a symmetric dry runway stops as the 3-degree system, with no lateral motion", "[f111_6dof][slow]") {
