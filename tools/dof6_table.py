@@ -5,7 +5,7 @@ holding the centreline: distance, efficiency (work and distance-equivalent), hea
 lateral deviation, peak yaw rate, peak side and drag loads, pilot steering effort, left/right
 pressure difference. Each value is the case's metric (cases/metrics/f111_6dof.json).
 
-Usage: tools/dof6_table.py [--runner build/diagram_run] [--jobs 2] [--t-end 150] [--keep DIR]
+Usage: tools/dof6_table.py [--runner build/diagram_run] [--controllers a,b] [--jobs 2] [--t-end 150] [--keep DIR]
 
 The strip chart of the split modulated stop:
   tools/dof6_table.py --keep out/dof6 &&
@@ -49,11 +49,16 @@ def run(runner, controller, runway, folder, t_end):
 def main():
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("--runner", default="build/diagram_run")
+    p.add_argument("--controllers", default=",".join(CONTROLLERS))
     p.add_argument("--jobs", type=int, default=2, help="runs at once (default 2)")
     p.add_argument("--t-end", default="150", help="the runs' end time, s (default 150: a wet stop without antiskid takes longer than the cases' 60 s)")
     p.add_argument("--keep", help="keep each run's CSV and summary in this folder (CONTROLLER_RUNWAY.csv)")
     args = p.parse_args()
-    runs = [(k, r) for r in RUNWAYS for k in CONTROLLERS]
+    controllers = args.controllers.split(",")
+    bad = [k for k in controllers if k not in CONTROLLERS]
+    if bad:
+        sys.exit(f"--controllers: {', '.join(bad)} not one of {', '.join(CONTROLLERS)}")
+    runs = [(k, r) for r in RUNWAYS for k in controllers]
     with tempfile.TemporaryDirectory() as tmp:
         folder = args.keep or tmp
         os.makedirs(folder, exist_ok=True)

@@ -8,10 +8,12 @@ Construction (domain notes §2.11, no measured profile in the stored corpora):
   cosine amplitude a_k = sqrt(2*Phi(W_k)*dW_k) (the spectral representation: the track's
   variance is the spectrum's integral, sum a_k^2/2);
 - the centreline track (the nose's) has phases p_k; each main track is
-  c_k*cos(W_k*x + p_k) + s_k*cos(W_k*x + q_k) with its own phases q_k, c_k^2 = exp(-2*C*(T/2)*W_k)
+  c_k*cos(W_k*x + p_k) + s_k*cos(V_k*x + q_k) with its own phases q_k, c_k^2 = exp(-2*C*(T/2)*W_k)
   its coherence with the centreline and s_k^2 = 1 - c_k^2, so that the left/right coherence is
   c_k^4 = exp(-2*C*T*W_k), the domain notes' gamma^2 at the main track T: long waves common,
-  short ones independent;
+  short ones independent. The independent part's wavenumber V_k lies in the same band (its
+  upper quarter in log), apart from W_k (the band's middle), so that the two parts do not beat
+  and every track's variance is the spectrum's integral, not only on average over the phases;
 - phases from Python's random.Random(SEED) (Mersenne Twister, the same on any machine).
 
 The diagram gives each track's height and slope as functions of the tire's place along the
@@ -43,7 +45,7 @@ def terms():
         w = math.sqrt(edges[k] * edges[k + 1])
         a = math.sqrt(2 * RGH_A / w ** 2 * (edges[k + 1] - edges[k])) * 12.0  # in
         c = math.exp(-C * (T / 2) * w)  # sqrt of the coherence exp(-2*C*(T/2)*w)
-        out.append({"w": w, "a": a, "c": c, "s": math.sqrt(1 - c * c),
+        out.append({"w": w, "v": edges[k] ** 0.25 * edges[k + 1] ** 0.75, "a": a, "c": c, "s": math.sqrt(1 - c * c),
                     "p": rnd.uniform(0, 2 * math.pi), "ql": rnd.uniform(0, 2 * math.pi), "qr": rnd.uniform(0, 2 * math.pi)})
     return out
 
@@ -54,12 +56,12 @@ def track(ts, x, main, slope):
     parts = []
     for t in ts:
         # d/dx of a*cos(w*x + p) is -a*w*sin(w*x + p); a in inches, w per foot: a*w/12 per inch
-        amp, fn = (f"{t['a'] * t['w'] / 12.0:.6g}", "sin") if slope else (f"{t['a']:.6g}[in]", "cos")
-        wave = lambda phase: f"{fn}({t['w']:.8g}[1/ft]*{x} + {phase:.8g})"
+        wave = lambda w, phase: (f"{t['a'] * w / 12.0:.6g}*sin({w:.8g}[1/ft]*{x} + {phase:.8g})" if slope
+                                 else f"{t['a']:.6g}[in]*cos({w:.8g}[1/ft]*{x} + {phase:.8g})")
         if main is None:
-            parts.append(f"{amp}*{wave(t['p'])}")
+            parts.append(wave(t["w"], t["p"]))
         else:
-            parts.append(f"{amp}*({t['c']:.8g}*{wave(t['p'])} + {t['s']:.8g}*{wave(t['ql' if main == 'L' else 'qr'])})")
+            parts.append(f"{t['c']:.8g}*{wave(t['w'], t['p'])} + {t['s']:.8g}*{wave(t['v'], t['ql' if main == 'L' else 'qr'])}")
     return ("-" if slope else "") + "ROUGH*(" + " + ".join(parts) + ")"
 
 

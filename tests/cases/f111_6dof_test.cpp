@@ -169,10 +169,11 @@ TEST_CASE("a crosswind pushes the airplane downwind and the fin turns its nose i
 
 TEST_CASE("the three runway tracks have the stated roughness, their slopes are their heights' derivatives, and ROUGH = 0 is flat", "[f111_6dof][equations]") {
   std::string text = ReadInputFile(SourcePath("diagrams/runway_tracks.json"));
-  const std::string flat = "\"ROUGH\": {\"value\": 0,";
-  REQUIRE(text.find(flat) != std::string::npos);
+  // ROUGH's value, 0 in the file: the flat runway; set to 1 for the profile.
+  const std::size_t rough_at = text.find("\"value\": 0", text.find("\"ROUGH\": {"));
+  REQUIRE(rough_at != std::string::npos);
   Model zero = LinkDiagramText(text);
-  text.replace(text.find(flat), flat.size(), "\"ROUGH\": {\"value\": 1,");
+  text.replace(rough_at, std::string("\"value\": 0").size(), "\"value\": 1");
   Model rough = LinkDiagramText(text);
   auto at = [](const Model& m, const std::string& id, const std::string& x, double v) {
     return m.EvaluateBlock(BlockById(m, id), {{x, v}});
