@@ -67,7 +67,9 @@ def main():
     print(f"{'runway':6} {'controller':18} {'stop':>4} " + " ".join(f"{h:>{len(format(0.0, f))}}" for _, h, f in COLUMNS))
     for (k, r), s in zip(runs, summaries):
         m = s["metrics"]
-        cells = [format(m[i]["value"], f) if i in m else f"{'-':>{len(format(0.0, f))}}" for i, _, f in COLUMNS]
+        # a stop's metric is withheld (null) from a run that did not stop
+        cells = [format(m[i]["value"], f) if m.get(i, {}).get("value") is not None else f"{'-':>{len(format(0.0, f))}}"
+                 for i, _, f in COLUMNS]
         print(f"{r:6} {k:18} {'yes' if s['stop_reason'].startswith('stop condition') else 'NO':>4} " + " ".join(cells))
 
 
