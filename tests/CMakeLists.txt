@@ -43,6 +43,7 @@ add_executable(skidflow_tests
   run/bandwidth_test.cpp
   model/jacobian_pattern_test.cpp
   model/run_state_test.cpp
+  model/model_blueprint_test.cpp
   run/parallel_runs_test.cpp
   solvers/sundials_kernels_test.cpp
   solvers/small_lu_test.cpp

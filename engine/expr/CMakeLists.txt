@@ -6,5 +6,6 @@ skidflow_layer(skidflow_expr
     expression_tree.cpp
     expression_dimension.cpp
     expression_program.cpp
+    compile.cpp
     code_writer.cpp
   DEPENDS skidflow_core)

@@ -4,6 +4,7 @@
 
 #include "engine/core/did_you_mean.h"
 #include "engine/core/error.h"
+#include "engine/expr/compile.h"
 
 namespace skidflow {
 
@@ -193,38 +194,33 @@ bool InstanceScope::Resolve(const std::string& name, std::vector<std::string>& c
   } else {
     p.resolving = true;
     chain.push_back(name);
-    try {
-      Expression expr(p.value.get<std::string>());
-      bool dependencies_ok = true;
-      std::vector<std::string> unknown = expr.Resolve([&](const std::string& n) -> std::optional<Expression::Binding> {
-        if (!parameters_.count(n)) return std::nullopt;
-        if (!Resolve(n, chain, diagnostics)) {
-          dependencies_ok = false;
-          return Expression::Binding{false, 0.0, -1, parameters_.at(n).decl->unit.dimension};
-        }
-        return Expression::Binding{false, parameters_.at(n).internal, -1, parameters_.at(n).decl->unit.dimension};
-      });
-      if (!unknown.empty() && p.where.file.rfind("--set ", 0) == 0)
-        problem = "'" + unknown.front() + "' is not a number or a parameter of diagram " + diagram_->name + ": give VALUE, VALUE[UNIT] (120[kt]) or \"VALUE UNIT\"" +
-                  DidYouMean(unknown.front(), ParameterNames());
-      else if (!unknown.empty())
-        problem = "'" + unknown.front() + "' is not a parameter of this diagram" + DidYouMean(unknown.front(), ParameterNames());
-      else if (dependencies_ok) {
-        DimensionInfo d = expr.InferDimension();
-        if (!d.any && d.dimension != unit.dimension)
-          problem = "'" + expr.text() + "' has dimension " + d.dimension.ToString() + " but the parameter is declared " +
-                    unit.text + " (" + unit.dimension.ToString() + ")";
-        else
-          p.internal = expr.ConstantValue();
-      } else {
-        problem = "depends on a parameter that could not be resolved";
-        said_at_the_end = chain_too_long_;  // one message for a long chain, not one per link
+    bool dependencies_ok = true;
+    CompileRules rules;
+    rules.resolve = [&](const std::string& n) -> std::optional<Expression::Binding> {
+      if (!parameters_.count(n)) return std::nullopt;
+      if (!Resolve(n, chain, diagnostics)) {
+        dependencies_ok = false;
+        return Expression::Binding{false, 0.0, -1, parameters_.at(n).decl->unit.dimension};
       }
-    } catch (const ExpressionSyntaxError& e) {
-      problem = e.what();
-    } catch (const DimensionError& e) {
-      problem = e.what();
-    }
+      return Expression::Binding{false, parameters_.at(n).internal, -1, parameters_.at(n).decl->unit.dimension};
+    };
+    rules.dimensions = CompileRules::Dimensions::kExpect;
+    rules.expected = unit.dimension;
+    rules.expected_is = "the parameter is declared " + unit.text + " (" + unit.dimension.ToString() + ")";
+    rules.fold = false;
+    CompiledExpression c = CompileExpression(p.value.get<std::string>(), rules);
+    if (!c.unknown.empty() && p.where.file.rfind("--set ", 0) == 0)
+      problem = "'" + c.unknown.front() + "' is not a number or a parameter of diagram " + diagram_->name + ": give VALUE, VALUE[UNIT] (120[kt]) or \"VALUE UNIT\"" +
+                DidYouMean(c.unknown.front(), ParameterNames());
+    else if (!c.unknown.empty())
+      problem = "'" + c.unknown.front() + "' is not a parameter of this diagram" + DidYouMean(c.unknown.front(), ParameterNames());
+    else if (!dependencies_ok) {
+      problem = "depends on a parameter that could not be resolved";
+      said_at_the_end = chain_too_long_;  // one message for a long chain, not one per link
+    } else if (!c.ok())
+      problem = c.problem;
+    else
+      p.internal = c.expression->ConstantValue();
     chain.pop_back();
     p.resolving = false;
   }
@@ -269,25 +265,24 @@ std::vector<std::string> InstanceScope::ParameterNames() const {
 }
 
 double InstanceScope::EvaluateConstant(const std::string& text, const Dimension& expected, std::string* problem) const {
-  try {
-    Expression expr(text);
-    std::vector<std::string> unknown = expr.Resolve([&](const std::string& n) { return ParameterBinding(n); });
-    if (!unknown.empty()) {
-      const std::string& n = unknown.front();
-      *problem = local_signals_.count(n) ? "'" + n + "' is a signal, but this field takes a constant (numbers and parameters)"
-                                         : "unknown name '" + n + "': " + WhatIsKnown(n);
-      return 0.0;
-    }
-    DimensionInfo d = expr.InferDimension();
-    if (!d.any && d.dimension != expected) {
-      *problem = "'" + text + "' has dimension " + d.dimension.ToString() + " but " + expected.ToString() + " is needed";
-      return 0.0;
-    }
-    return expr.ConstantValue();
-  } catch (const std::invalid_argument& e) {  // syntax and dimension errors
-    *problem = e.what();
+  CompileRules rules;
+  rules.resolve = [&](const std::string& n) { return ParameterBinding(n); };
+  rules.dimensions = CompileRules::Dimensions::kExpect;
+  rules.expected = expected;
+  rules.expected_is = expected.ToString() + " is needed";
+  rules.fold = false;
+  CompiledExpression c = CompileExpression(text, rules);
+  if (!c.unknown.empty()) {
+    const std::string& n = c.unknown.front();
+    *problem = local_signals_.count(n) ? "'" + n + "' is a signal, but this field takes a constant (numbers and parameters)"
+                                       : "unknown name '" + n + "': " + WhatIsKnown(n);
     return 0.0;
   }
+  if (!c.ok()) {
+    *problem = c.problem;
+    return 0.0;
+  }
+  return c.expression->ConstantValue();
 }
 
 InstanceInfo InstanceScope::Info() const {

@@ -9,8 +9,10 @@
 #include "blocks/block_docs.h"
 #include "blocks/registry.h"
 #include "engine/core/did_you_mean.h"
+#include "engine/expr/compile.h"
 #include "engine/spec/diagram.h"
 #include "engine/model/instance_scope.h"
+#include "engine/model/model_blueprint.h"
 #include "engine/model/scheduler.h"
 #include "engine/model/signal_table.h"
 
@@ -72,45 +74,29 @@ class BuilderImpl : public BlockBuilder {
       Problem(key, "expected an expression (a string)");
       return nullptr;
     }
-    std::unique_ptr<Expression> expr;
-    try {
-      expr = std::make_unique<Expression>(value->get<std::string>());
-    } catch (const ExpressionSyntaxError& e) {
-      Problem(key, e.what());
-      return nullptr;
-    }
-    std::vector<std::string> unknown = expr->Resolve([&](const std::string& name) {
+    CompileRules rules;
+    rules.resolve = [&](const std::string& name) {
       std::optional<Expression::Binding> b = scope_.ParameterBinding(name);
       if (b) return b;
       int slot = scope_.SignalSlot(name, signals_);
       if (slot < 0) return std::optional<Expression::Binding>();
       AddSlot(block, slot, true);
-      Expression::Binding s;
-      s.is_signal = true;
-      s.slot = slot;
-      s.dimension = signals_.at(slot).unit.dimension;
-      return std::optional<Expression::Binding>(s);
-    });
-    for (const std::string& name : unknown)
-      Problem(key, "unknown name '" + name + "' in '" + expr->text() + "': " + scope_.WhatIsKnown(name));
-    if (!unknown.empty()) return nullptr;
+      return std::optional<Expression::Binding>(Expression::Binding{true, 0.0, slot, signals_.at(slot).unit.dimension});
+    };
+    rules.dimensions = CompileRules::Dimensions::kSkip;
     if (decl_.unchecked.empty()) {
-      try {
-        DimensionInfo d = expr->InferDimension();
-        const Unit& out = output_unit();
-        if (!d.any && d.dimension != out.dimension) {
-          Problem(key, "'" + expr->text() + "' has dimension " + d.dimension.ToString() +
-                           " but its output " + decl_.out + " is declared " + out.text + " (" +
-                           out.dimension.ToString() + ")");
-          return nullptr;
-        }
-      } catch (const DimensionError& e) {
-        Problem(key, e.what());
-        return nullptr;
-      }
+      const Unit& out = output_unit();
+      rules.dimensions = CompileRules::Dimensions::kExpect;
+      rules.expected = out.dimension;
+      rules.expected_is = "its output " + decl_.out + " is declared " + out.text + " (" + out.dimension.ToString() + ")";
     }
-    expr->FoldConstants();
-    return expr;
+    rules.program = false;  // the block compiles its own (blocks/function.cpp)
+    CompiledExpression c = skidflow::CompileExpression(value->get<std::string>(), rules);
+    for (const std::string& name : c.unknown)
+      Problem(key, "unknown name '" + name + "' in '" + c.expression->text() + "': " + scope_.WhatIsKnown(name));
+    if (!c.problem.empty()) Problem(key, c.problem);
+    if (!c.ok()) return nullptr;
+    return std::move(c.expression);
   }
 
   double Constant(const std::string& key, const Unit& number_unit, bool required,
@@ -199,13 +185,13 @@ class BuilderImpl : public BlockBuilder {
   int output_slot_;
 };
 
-}  // namespace
-
+// Links one case: fills a ModelBlueprint stage by stage, each stage's problems reported
+// together, and hands it to Model, which checks it and lays it out.
 class Linker {
  public:
   Linker(const Case& c, const LinkOptions& options) : case_(c), options_(options) {}
 
-  Model Run() {
+  ModelBlueprint Run() {
     for (const ModuleInstance& m : case_.modules)
       if (m.diagram == nullptr)
         diagnostics_.Add(m.where, "instance '" + m.name + "' has no diagram: read the case with LoadCase (engine/spec/loader.h)");
@@ -222,10 +208,10 @@ class Linker {
     BuildBlocks();
     diagnostics_.ThrowIfAny();
     Schedule();
-    ApplyInitialValues();
     diagnostics_.ThrowIfAny();
-    Describe();
-    return std::move(model_);
+    for (auto& scope : scopes_) blueprint_.instances.push_back(scope->Info());
+    blueprint_.initial = case_.initial;
+    return std::move(blueprint_);
   }
 
  private:
@@ -328,10 +314,7 @@ class Linker {
         int slot = signals_.Find(scope->GlobalName(decl.out));
         BuilderImpl builder(decl, *scope, signals_, diagnostics_, slot);
         std::unique_ptr<Block> block = factory(builder);
-        if (block) {
-          signals_.SetProducer(slot, static_cast<int>(built_.size()));
-          built_.push_back(std::move(block));
-        }
+        if (block) built_.push_back(std::move(block));
       }
     }
   }
@@ -346,47 +329,8 @@ class Linker {
       for (const Problem& p : e.problems()) diagnostics_.Add(p.where, p.message);
       return;
     }
-    int state = 0, mode = 0;
-    for (int index : order) {
-      std::unique_ptr<Block>& b = built_[index];
-      if (b->num_states() > 0) {
-        b->set_state_index(state);
-        state += b->num_states();
-      }
-      if (b->num_modes() > 0) {
-        b->set_mode_index(mode);
-        mode += b->num_modes();
-      }
-      model_.blocks_.push_back(std::move(b));
-    }
-    model_.num_states_ = state;
-    model_.num_modes_ = mode;
-    for (std::size_t i = 0; i < model_.blocks_.size(); ++i) {
-      Block* b = model_.blocks_[i].get();
-      if (b->num_states() > 0) model_.stateful_.push_back(b);
-      if (b->has_modes()) model_.moded_.push_back(b);
-      if (b->has_breakpoints()) model_.timed_.push_back(b);
-      if (b->num_roots() > 0) {
-        model_.rooted_.push_back(b);
-        model_.num_roots_ += b->num_roots();
-      }
-    }
-    model_.signals_ = signals_.Release();
-    for (std::size_t i = 0; i < model_.blocks_.size(); ++i)
-      model_.signals_[model_.blocks_[i]->output_slot()].producer = static_cast<int>(i);
-  }
-
-  // The blocks' initial states, then the case's "initial" on them: the model's initial
-  // state, which every run state starts from unless the run sets its own.
-  void ApplyInitialValues() {
-    model_.initial_.assign(static_cast<std::size_t>(model_.num_states_), 0.0);
-    for (const Block* b : model_.stateful_) b->InitialState(model_.initial_.data() + b->state_index());
-    for (const auto& [index, value] : model_.ResolveInitialValues(case_.initial, diagnostics_))
-      model_.initial_[static_cast<std::size_t>(index)] = value;
-  }
-
-  void Describe() {
-    for (auto& scope : scopes_) model_.instances_.push_back(scope->Info());
+    for (int index : order) blueprint_.blocks.push_back(std::move(built_[static_cast<std::size_t>(index)]));
+    blueprint_.signals = signals_.Release();
   }
 
   const Case& case_;
@@ -394,12 +338,16 @@ class Linker {
   Diagnostics diagnostics_;
   std::vector<std::unique_ptr<InstanceScope>> scopes_;
   SignalTable signals_;
-  std::vector<std::unique_ptr<Block>> built_;
-  Model model_;
+  std::vector<std::unique_ptr<Block>> built_;  // in the order built, until scheduled
+  ModelBlueprint blueprint_;
 };
 
-Model Link(const Case& the_case, const LinkOptions& options) {
+}  // namespace
+
+ModelBlueprint LinkBlueprint(const Case& the_case, const LinkOptions& options) {
   return Linker(the_case, options).Run();
 }
+
+Model Link(const Case& the_case, const LinkOptions& options) { return Model(LinkBlueprint(the_case, options)); }
 
 }  // namespace skidflow

@@ -11,6 +11,7 @@
 
 #include "engine/spec/case.h"
 #include "engine/model/model.h"
+#include "engine/model/model_blueprint.h"
 
 namespace skidflow {
 
@@ -22,6 +23,10 @@ struct LinkOptions {
   std::vector<ValueOverride> overrides;
 };
 
+// The case's blueprint: every block built and checked, in evaluation order. Throws
+// InputError naming every problem found.
+ModelBlueprint LinkBlueprint(const Case& the_case, const LinkOptions& options = {});
+// Model(LinkBlueprint(the_case, options)).
 Model Link(const Case& the_case, const LinkOptions& options = {});
 
 }  // namespace skidflow

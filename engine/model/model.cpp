@@ -8,6 +8,7 @@
 
 #include "engine/core/did_you_mean.h"
 #include "engine/model/instance_scope.h"
+#include "engine/model/model_blueprint.h"
 #include "engine/spec/case.h"
 
 namespace skidflow {
@@ -18,7 +19,64 @@ struct Model::EvaluatorSlot {
   std::shared_ptr<const Evaluator> evaluator;
 };
 
-Model::Model() : evaluator_(std::make_unique<EvaluatorSlot>()) {}
+Model::Model(ModelBlueprint&& blueprint)
+    : signals_(std::move(blueprint.signals)),
+      blocks_(std::move(blueprint.blocks)),
+      instances_(std::move(blueprint.instances)),
+      evaluator_(std::make_unique<EvaluatorSlot>()) {
+  CheckAndLayOut();
+  initial_.assign(static_cast<std::size_t>(num_states_), 0.0);
+  for (const Block* b : stateful_) b->InitialState(initial_.data() + b->state_index());
+  Diagnostics d;
+  for (const auto& [index, value] : ResolveInitialValues(blueprint.initial, d))
+    initial_[static_cast<std::size_t>(index)] = value;
+  d.ThrowIfAny();
+}
+
+void Model::CheckAndLayOut() {
+  auto broken = [](const Block& b, const std::string& what) {
+    throw std::logic_error("model blueprint: " + Describe(b) + " " + what);
+  };
+  for (SignalInfo& s : signals_) s.producer = -1;
+  const int num_signals = static_cast<int>(signals_.size());
+  for (std::size_t i = 0; i < blocks_.size(); ++i) {
+    if (blocks_[i] == nullptr) throw std::logic_error("model blueprint: block " + std::to_string(i) + " is missing");
+    const Block& b = *blocks_[i];
+    const int out = b.output_slot();
+    if (out < 0 || out >= num_signals) broken(b, "writes slot " + std::to_string(out) + " of " + std::to_string(num_signals));
+    SignalInfo& produced = signals_[static_cast<std::size_t>(out)];
+    if (produced.producer >= 0) broken(b, "writes " + produced.name + ", which block " + std::to_string(produced.producer) + " writes too");
+    produced.producer = static_cast<int>(i);
+  }
+  int state = 0, mode = 0;
+  for (std::size_t i = 0; i < blocks_.size(); ++i) {
+    Block* b = blocks_[i].get();
+    // Only feedthrough inputs are ordered (an integrator reads its input in the derivative,
+    // after every output): such an input is open (no producer) or produced above.
+    for (const Block::Input& in : b->inputs()) {
+      if (in.slot < 0 || in.slot >= num_signals) broken(*b, "reads slot " + std::to_string(in.slot) + " of " + std::to_string(num_signals));
+      if (in.feedthrough && signals_[static_cast<std::size_t>(in.slot)].producer >= static_cast<int>(i))
+        broken(*b, "reads " + in.name + " before it is evaluated");
+    }
+    if (b->num_states() > 0) {
+      b->set_state_index(state);
+      state += b->num_states();
+      stateful_.push_back(b);
+    }
+    if (b->num_modes() > 0) {
+      b->set_mode_index(mode);
+      mode += b->num_modes();
+    }
+    if (b->has_modes()) moded_.push_back(b);
+    if (b->has_breakpoints()) timed_.push_back(b);
+    if (b->num_roots() > 0) {
+      rooted_.push_back(b);
+      num_roots_ += b->num_roots();
+    }
+  }
+  num_states_ = state;
+  num_modes_ = mode;
+}
 Model::~Model() = default;
 Model::Model(Model&&) noexcept = default;
 Model& Model::operator=(Model&&) noexcept = default;

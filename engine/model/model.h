@@ -19,7 +19,8 @@
 
 namespace skidflow {
 
-struct ValueOverride;  // engine/spec/case.h
+struct ValueOverride;   // engine/spec/case.h
+struct ModelBlueprint;  // engine/model/model_blueprint.h
 
 // Another way to compute what the blocks compute: Model::Evaluate calls it in place of the
 // blocks one by one (engine/run/native_evaluation.h implements it with compiled code).
@@ -62,7 +63,11 @@ struct InstanceInfo {
 
 class Model {
  public:
-  Model();
+  // Takes the blueprint's blocks and signals, checks that they make a model (one producer a
+  // signal, every slot in range, feedthrough inputs produced earlier in the order: a broken
+  // one is the linker's bug, std::logic_error) and lays out its states and modes in the
+  // blueprint's order. Throws InputError naming every initial value it cannot apply.
+  explicit Model(ModelBlueprint&& blueprint);
   ~Model();
   Model(const Model&) = delete;
   Model& operator=(const Model&) = delete;
@@ -97,9 +102,6 @@ class Model {
   // "initial"): resolves every one and throws InputError naming all that fail, else writes
   // them into state.initial. Start the state afterwards.
   void SetInitialValues(RunState& state, const std::vector<ValueOverride>& values) const;
-  // The same resolution, problems added to `d`: (state index, internal value) pairs.
-  std::vector<std::pair<int, double>> ResolveInitialValues(const std::vector<ValueOverride>& values,
-                                                           Diagnostics& d) const;
   // Sets every mode in state.modes as a run starts at t from the states in state.x.
   void ResetModes(RunState& state, double t) const;
   // Evaluates every block at (t, x) with the state's modes: signals into state.y,
@@ -151,7 +153,11 @@ class Model {
   static std::string Describe(const Block& block);
 
  private:
-  friend class Linker;
+  // The resolution of SetInitialValues, problems added to `d`: (state index, internal value).
+  std::vector<std::pair<int, double>> ResolveInitialValues(const std::vector<ValueOverride>& values,
+                                                           Diagnostics& d) const;
+  void CheckAndLayOut();
+
   std::vector<SignalInfo> signals_;
   std::vector<std::unique_ptr<Block>> blocks_;
   std::vector<const Block*> stateful_;

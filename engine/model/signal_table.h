@@ -22,7 +22,6 @@ class SignalTable {
   int AddExternal(SignalInfo info);
   const SignalInfo& at(int slot) const { return signals_.at(static_cast<std::size_t>(slot)); }
   std::size_t size() const { return signals_.size(); }
-  void SetProducer(int slot, int block_index) { signals_.at(static_cast<std::size_t>(slot)).producer = block_index; }
   std::vector<SignalInfo> Release() { return std::move(signals_); }
 
  private:

@@ -10,6 +10,7 @@
 
 #include "engine/core/did_you_mean.h"
 #include "engine/core/error.h"
+#include "engine/expr/compile.h"
 
 namespace skidflow {
 
@@ -25,8 +26,7 @@ struct Metrics::Item {
   int column = -1;      // column in the recording, for dominant_frequency
   bool has_when = false;
   ExpressionProgram when;
-  std::unique_ptr<Expression> expr;  // for take == expr, over earlier metrics
-  ExpressionProgram expr_program;
+  ExpressionProgram expr_program;  // for take == expr, over earlier metrics
   // equivalent_fraction: the other deceleration and the speed, the target metric's index, and
   // the samples of speed, deceleration available ("signal") and other deceleration
   ExpressionProgram other, speed;
@@ -35,7 +35,6 @@ struct Metrics::Item {
   std::vector<double> speeds, available, others;
   // report_if, over earlier metrics and this one
   bool has_report = false;
-  std::unique_ptr<Expression> report_if;
   ExpressionProgram report_program;
   // accumulators
   bool started = false, active_before = false, below = true;
@@ -58,6 +57,17 @@ std::string FrequencyNote(const MetricSpec& spec, double f, double floor) {
     if (f >= b.from && f <= b.to) return "the " + b.name + " (" + FormatNumber(b.from, 4) + "-" + FormatNumber(b.to, 4) + " Hz)";
   return spec.bands.empty() ? "" : "in none of the named bands";
 }
+
+// A metric's expression through the one compile path (engine/expr/compile.h), of any
+// dimension; a syntax or dimension error is thrown, for the constructor to name the metric
+// and pass over it. Unknown names are the caller's to word.
+CompiledExpression Compile(const std::string& text, const Expression::Resolver& resolve) {
+  CompileRules rules;
+  rules.resolve = resolve;
+  CompiledExpression c = CompileExpression(text, rules);
+  if (!c.problem.empty()) throw std::invalid_argument(c.problem);
+  return c;
+}
 }  // namespace
 
 // Equivalent fraction (see metrics.h): `other` and `speed` as signals, `other` of the
@@ -66,14 +76,12 @@ void Metrics::CompileFraction(Item& item, const Dimension& signal_dimension, con
   const MetricSpec& s = item.spec;
   auto resolver = [&](const std::string& name) { return model.BindSignal(name); };
   auto compile = [&](const std::string& text, const std::string& role, Dimension& dimension) -> std::optional<ExpressionProgram> {
-    Expression e(text);
-    std::vector<std::string> unknown = e.Resolve(resolver);
-    for (const std::string& n : unknown)
+    CompiledExpression c = Compile(text, resolver);
+    for (const std::string& n : c.unknown)
       d.Add(s.where, "metric " + s.id + ": its " + role + " names '" + n + "', no signal" + model.SignalHint(n));
-    if (!unknown.empty()) return std::nullopt;
-    dimension = e.InferDimension().dimension;
-    e.FoldConstants();
-    return ExpressionProgram(e);
+    if (!c.ok()) return std::nullopt;
+    dimension = c.dimension.dimension;
+    return std::move(c.program);
   };
   Dimension other_dimension, speed_dimension;
   if (auto p = compile(s.other, "\"other\"", other_dimension)) item.other = std::move(*p);
@@ -96,19 +104,16 @@ void Metrics::CompileFraction(Item& item, const Dimension& signal_dimension, con
 
 // report_if: an expression of the metrics before this one and of this one.
 void Metrics::CompileReport(Item& item, Diagnostics& d) const {
-  item.report_if = std::make_unique<Expression>(item.spec.report_if);
-  std::vector<std::string> unknown = item.report_if->Resolve([&](const std::string& name) -> std::optional<Expression::Binding> {
+  CompiledExpression c = Compile(item.spec.report_if, [&](const std::string& name) -> std::optional<Expression::Binding> {
     for (std::size_t k = 0; k < items_.size(); ++k)
       if (items_[k]->spec.id == name) return Expression::Binding{true, 0.0, static_cast<int>(k), items_[k]->dimension};
     if (name == item.spec.id) return Expression::Binding{true, 0.0, static_cast<int>(items_.size()), item.dimension};
     return std::nullopt;
   });
-  for (const std::string& n : unknown)
+  for (const std::string& n : c.unknown)
     d.Add(item.spec.where, "metric " + item.spec.id + ": report_if names '" + n + "', no metric defined before it or itself");
-  if (!unknown.empty()) return;
-  item.report_if->InferDimension();
-  item.report_if->FoldConstants();
-  item.report_program = ExpressionProgram(*item.report_if);
+  if (!c.ok()) return;
+  item.report_program = std::move(c.program);
   item.has_report = true;
 }
 
@@ -132,25 +137,19 @@ Metrics::Metrics(const Model& model, const std::vector<MetricSpec>& specs, const
       if (s.take != "expr") {
         item->is_time = s.signal == "t";
         if (!item->is_time) {
-          Expression e(s.signal);
-          std::vector<std::string> unknown = e.Resolve(signal_resolver);
-          for (const std::string& n : unknown) d.Add(s.where, "metric " + s.id + ": no signal '" + n + "'" + model.SignalHint(n));
-          if (!unknown.empty()) continue;
-          DimensionInfo dim = e.InferDimension();
-          signal_dimension = dim.dimension;
-          e.FoldConstants();
-          item->value = ExpressionProgram(e);
+          CompiledExpression c = Compile(s.signal, signal_resolver);
+          for (const std::string& n : c.unknown) d.Add(s.where, "metric " + s.id + ": no signal '" + n + "'" + model.SignalHint(n));
+          if (!c.ok()) continue;
+          signal_dimension = c.dimension.dimension;
+          item->value = std::move(c.program);
         }
       }
       if (!s.when.empty()) {
-        Expression w(s.when);
-        std::vector<std::string> unknown = w.Resolve(signal_resolver);
-        for (const std::string& n : unknown)
+        CompiledExpression c = Compile(s.when, signal_resolver);
+        for (const std::string& n : c.unknown)
           d.Add(s.where, "metric " + s.id + ": the while condition names '" + n + "', no signal" + model.SignalHint(n));
-        if (unknown.empty()) {
-          w.InferDimension();
-          w.FoldConstants();
-          item->when = ExpressionProgram(w);
+        if (c.ok()) {
+          item->when = std::move(c.program);
           item->has_when = true;
         }
       }
@@ -159,21 +158,18 @@ Metrics::Metrics(const Model& model, const std::vector<MetricSpec>& specs, const
       else if (s.take == "first_time" || s.take == "last_time") item->dimension = Dimension::Time();
       else if (s.take == "rising_rate" || s.take == "dominant_frequency") item->dimension = Dimension() / Dimension::Time();
       else if (s.take == "expr") {
-        item->expr = std::make_unique<Expression>(s.expr);
-        std::vector<std::string> unknown = item->expr->Resolve([&](const std::string& name) -> std::optional<Expression::Binding> {
+        CompiledExpression c = Compile(s.expr, [&](const std::string& name) -> std::optional<Expression::Binding> {
           for (std::size_t k = 0; k < items_.size(); ++k)
             if (items_[k]->spec.id == name) return Expression::Binding{true, 0.0, static_cast<int>(k), items_[k]->dimension};
           return std::nullopt;
         });
         std::vector<std::string> defined;
         for (const auto& other : items_) defined.push_back(other->spec.id);
-        for (const std::string& n : unknown)
+        for (const std::string& n : c.unknown)
           d.Add(s.where, "metric " + s.id + ": '" + n + "' is no metric defined before it" + DidYouMean(n, defined));
-        if (!unknown.empty()) continue;
-        DimensionInfo dim = item->expr->InferDimension();
-        item->dimension = dim.any ? item->unit.dimension : dim.dimension;
-        item->expr->FoldConstants();
-        item->expr_program = ExpressionProgram(*item->expr);
+        if (!c.ok()) continue;
+        item->dimension = c.dimension.any ? item->unit.dimension : c.dimension.dimension;
+        item->expr_program = std::move(c.program);
       } else if (s.take == "equivalent_fraction") {
         item->dimension = Dimension();
         item->is_fraction = true;

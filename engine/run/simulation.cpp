@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "engine/core/error.h"
+#include "engine/expr/compile.h"
 #include "engine/model/jacobian_pattern.h"
 #include "engine/run/native_evaluation.h"
 #include "engine/run/run_limits.h"
@@ -90,28 +91,26 @@ Simulation::Simulation(const Model& model, const RunSettings& run, const RecordS
     }
   }
   if (!run_.stop.empty()) {
-    try {
-      Expression expr(run_.stop);
-      // t, the time, unless the case has a signal of that name (issue 22: "t >= 30[s]").
-      std::vector<std::string> unknown = expr.Resolve([&](const std::string& name) {
-        std::optional<Expression::Binding> b = model_.BindSignal(name);
-        if (b || name != "t") return b;
-        stop_uses_time_ = true;
-        return std::optional<Expression::Binding>(Expression::Binding{true, 0.0, model_.num_signals(), Dimension::Time()});
-      });
-      for (const std::string& n : unknown)
-        d.Add(run_.stop_where, "the stop condition names '" + n + "', which is no signal of the case" + model_.SignalHint(n));
-      if (unknown.empty()) {
-        DimensionInfo dim = expr.InferDimension();
-        if (!dim.any && !dim.dimension.dimensionless())
-          d.Add(run_.stop_where, "the stop condition '" + run_.stop + "' has dimension " + dim.dimension.ToString() +
-                                     "; it must be a comparison such as VF <= 1[ft/s]");
-        expr.FoldConstants();
-        stop_ = ExpressionProgram(expr);
-        has_stop_ = true;
-      }
-    } catch (const std::invalid_argument& e) {  // syntax or dimension
-      d.Add(run_.stop_where, e.what());
+    CompileRules rules;
+    // t, the time, unless the case has a signal of that name (issue 22: "t >= 30[s]").
+    rules.resolve = [&](const std::string& name) {
+      std::optional<Expression::Binding> b = model_.BindSignal(name);
+      if (b || name != "t") return b;
+      stop_uses_time_ = true;
+      return std::optional<Expression::Binding>(Expression::Binding{true, 0.0, model_.num_signals(), Dimension::Time()});
+    };
+    rules.dimensions = CompileRules::Dimensions::kExpect;  // dimensionless
+    CompiledExpression c = CompileExpression(run_.stop, rules);
+    for (const std::string& n : c.unknown)
+      d.Add(run_.stop_where, "the stop condition names '" + n + "', which is no signal of the case" + model_.SignalHint(n));
+    if (c.failure == CompiledExpression::Failure::kMismatch)
+      d.Add(run_.stop_where, "the stop condition '" + run_.stop + "' has dimension " + c.dimension.dimension.ToString() +
+                                 "; it must be a comparison such as VF <= 1[ft/s]");
+    else if (!c.problem.empty())
+      d.Add(run_.stop_where, c.problem);
+    if (c.ok()) {
+      stop_ = std::move(c.program);
+      has_stop_ = true;
     }
   }
   d.ThrowIfAny();
@@ -122,21 +121,16 @@ Simulation::Simulation(const Model& model, const RunSettings& run, const RecordS
       Location at = stage.where;
       at.pointer += "/guess/" + state;
       std::vector<int> one = ResolveTrim(model_, {state}, {state}, at).vary;
-      try {
-        Expression expr(text);
-        std::vector<std::string> unknown = expr.Resolve([&](const std::string& name) { return model_.BindSignal(name); });
-        for (const std::string& n : unknown)
-          guesses.Add(at, "the guess names '" + n + "', which is no signal of the case" + model_.SignalHint(n));
-        if (!unknown.empty()) continue;
-        DimensionInfo dim = expr.InferDimension();
-        const Dimension& wanted = model_.signals()[model_.FindSignal(state)].unit.dimension;
-        if (!dim.any && dim.dimension != wanted)
-          guesses.Add(at, "'" + text + "' has dimension " + dim.dimension.ToString() + " but " + state + " is " + wanted.ToString());
-        expr.FoldConstants();
-        trim_.back().guesses.emplace_back(one.front(), ExpressionProgram(expr));
-      } catch (const std::invalid_argument& e) {
-        guesses.Add(at, e.what());
-      }
+      CompileRules rules;
+      rules.resolve = [&](const std::string& name) { return model_.BindSignal(name); };
+      rules.dimensions = CompileRules::Dimensions::kExpect;
+      rules.expected = model_.signals()[model_.FindSignal(state)].unit.dimension;
+      rules.expected_is = state + " is " + rules.expected.ToString();
+      CompiledExpression c = CompileExpression(text, rules);
+      for (const std::string& n : c.unknown)
+        guesses.Add(at, "the guess names '" + n + "', which is no signal of the case" + model_.SignalHint(n));
+      if (!c.problem.empty()) guesses.Add(at, c.problem);
+      if (c.ok()) trim_.back().guesses.emplace_back(one.front(), std::move(c.program));
     }
   }
   guesses.ThrowIfAny();
