@@ -20,6 +20,7 @@ add_executable(skidflow_tests
   core/did_you_mean_test.cpp
   expr/expression_test.cpp
   expr/dimension_test.cpp
+  expr/compile_test.cpp
   model/scheduler_test.cpp
   solvers/solver_test.cpp
   solvers/registry_test.cpp

@@ -48,10 +48,10 @@ std::string LogicErrorOf(ModelBlueprint blueprint) {
 
 TEST_CASE("a model lays out its states, modes and producers in the blueprint's order", "[model][blueprint]") {
   ModelBlueprint blueprint = Blueprint();
-  // Put z before x (both read only B, produced before them): a valid order, so the states
-  // follow it.
+  // Put z before x, if the linker did not (both read only B, produced before them): a valid
+  // order either way, and the states follow it.
   const std::size_t x = IndexOf(blueprint, "x"), z = IndexOf(blueprint, "z");
-  std::swap(blueprint.blocks[x], blueprint.blocks[z]);
+  if (z > x) std::swap(blueprint.blocks[x], blueprint.blocks[z]);
   const Model model(std::move(blueprint));
   CHECK(model.num_states() == 2);
   CHECK(model.num_modes() == 2);
