@@ -20,6 +20,7 @@ add_executable(skidflow_tests
   core/did_you_mean_test.cpp
   expr/expression_test.cpp
   expr/dimension_test.cpp
+  expr/compile_test.cpp
   model/scheduler_test.cpp
   solvers/solver_test.cpp
   solvers/registry_test.cpp
@@ -43,6 +44,7 @@ add_executable(skidflow_tests
   run/bandwidth_test.cpp
   model/jacobian_pattern_test.cpp
   model/run_state_test.cpp
+  model/model_blueprint_test.cpp
   run/parallel_runs_test.cpp
   solvers/sundials_kernels_test.cpp
   solvers/small_lu_test.cpp
