@@ -44,6 +44,7 @@ add_executable(skidflow_tests
   model/jacobian_pattern_test.cpp
   model/run_state_test.cpp
   run/parallel_runs_test.cpp
+  run/run_monitor_test.cpp
   solvers/sundials_kernels_test.cpp
   solvers/small_lu_test.cpp
   diagrams/brake_test.cpp
@@ -69,6 +70,7 @@ add_executable(skidflow_tests
   tools/diagram_linearize_test.cpp
   tools/hostile_cli_test.cpp
   tools/twin_test.cpp
+  tools/record_units_test.cpp
   study/sampling_test.cpp
   study/study_spec_test.cpp
   study/diagram_study_test.cpp
@@ -92,4 +94,10 @@ add_test(NAME "no include points up the layers" COMMAND Python3::Interpreter ${P
 add_test(NAME "the README's first-diagram walk-through runs as written and gives its stated output"
          COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/readme_walkthrough.py ${PROJECT_SOURCE_DIR}/README.md ${CMAKE_BINARY_DIR})
 set_tests_properties("the README's first-diagram walk-through runs as written and gives its stated output"
+                     PROPERTIES ENVIRONMENT "SKIDFLOW_CACHE_DIR=${CMAKE_BINARY_DIR}/native_cache" TIMEOUT 300)
+
+# The plot scripts: units read from the CSV header, the runway's static mu-slip curve (issue 22).
+add_test(NAME "the plot scripts convert from the CSV header's units and draw the static mu-slip curve"
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/tools/plot_scripts_test.py ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties("the plot scripts convert from the CSV header's units and draw the static mu-slip curve"
                      PROPERTIES ENVIRONMENT "SKIDFLOW_CACHE_DIR=${CMAKE_BINARY_DIR}/native_cache" TIMEOUT 300)

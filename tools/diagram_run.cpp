@@ -1,6 +1,8 @@
 // diagram_run: runs a case and writes what it recorded.
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <atomic>
+#include <csignal>
 #include <cmath>
 #include <chrono>
 #include <cstdio>
@@ -8,6 +10,7 @@
 #include <iostream>
 #include <mutex>
 #include <thread>
+#include <unistd.h>
 
 #include "engine/core/version.h"
 #include "blocks/block_docs.h"
@@ -17,9 +20,11 @@
 #include "engine/model/linker.h"
 #include "engine/report/case_run.h"
 #include "engine/report/output_files.h"
+#include "engine/run/recorded_units.h"
 #include "engine/run/run_limits.h"
 #include "engine/run/simulation.h"
 #include "engine/report/summary.h"
+#include "engine/report/unit_reference.h"
 #include "engine/spec/run_options.h"
 #include "tools/cli_hints.h"
 
@@ -43,6 +48,42 @@ void StartWallClockLimit(double seconds) {
     std::_Exit(1);
   }).detach();
 }
+
+// Ctrl-C (SIGINT) ends the run between two steps: what was recorded so far is written, marked
+// partial (issue 22). The handler only sets the flag; the run's monitor reads it.
+std::atomic<bool> g_interrupted{false};
+extern "C" void OnInterrupt(int) { g_interrupted.store(true); }
+
+// The progress line on stderr, about once a second of wall-clock time (issue 22): on a
+// terminal one line rewritten in place, else (--progress always) a line each time.
+class ProgressLine : public RunMonitor {
+ public:
+  ProgressLine(bool show, bool terminal) : show_(show), terminal_(terminal) {}
+  bool Continue(const RunProgress& p, bool finished) override {
+    if (!show_) return !g_interrupted.load();
+    const auto now = std::chrono::steady_clock::now();
+    if (finished || g_interrupted.load() || now - last_ >= std::chrono::seconds(1)) {
+      last_ = now;
+      const double span = p.t_end - p.t_start, done = p.t - p.t_start;
+      std::string line = "t = " + FormatNumber(p.t, 6) + " s of " + FormatNumber(p.t_end, 6) + " s (" +
+                         FormatNumber(span > 0 ? 100.0 * done / span : 100.0, 3) + " %), " +
+                         FormatNumber(p.wall_seconds > 0 ? done / p.wall_seconds : 0.0, 3) + "x real time, " +
+                         std::to_string(p.steps) + " steps, " + std::to_string(p.mode_changes) + " mode changes";
+      if (terminal_) std::fprintf(stderr, "\r%s\033[K%s", line.c_str(), finished ? "\n" : "");
+      else std::fprintf(stderr, "%s\n", line.c_str());
+      std::fflush(stderr);
+    }
+    return !g_interrupted.load();
+  }
+  // Ends a line left open on a terminal (the run stopped without its finishing call).
+  void Close() const {
+    if (show_ && terminal_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  bool show_, terminal_;
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
 
 // --blocks [TYPE]: exit status 1 for an unknown type, with the nearest names.
 int PrintBlockReference(const std::string& type, bool markdown) {
@@ -88,6 +129,11 @@ int main(int argc, char** argv) {
                  "override a parameter: NAME=VALUE in its declared unit, or NAME=VALUE UNIT; NAME "
                  "is instance.PARAM, or PARAM where one instance has it (repeatable)");
   app.add_option("--out", out_path, "write the recorded signals to this CSV file");
+  std::vector<std::string> records;
+  app.add_option("--record", records,
+                 "record SIGNAL besides the case's signals, or in another unit: SIGNAL or SIGNAL:UNIT (VF:kt, "
+                 "PB:psi); the CSV's header gives each column's unit, \"VF [kt]\" (repeatable)")
+      ->type_name("SIGNAL[:UNIT]");
   app.add_option("--summary", summary_path, "write the summary as JSON to this file");
   int csv_digits = kCsvDigits;
   app.add_option("--csv-digits", csv_digits, "significant digits of the CSV's numbers (17 give every double exactly)")
@@ -109,6 +155,17 @@ int main(int argc, char** argv) {
   double max_wall = 0.0, max_recorded_values = kMaxRecordedValues;
   app.add_option("--max-wall", max_wall,
                  "stop the run with an error (and no output) after this many seconds of wall-clock time");
+  double max_mode_rate = kMaxModeRate;
+  app.add_option("--max-mode-rate", max_mode_rate,
+                 "the chatter guard: stop the run with an error, naming the blocks, when its modes change more often "
+                 "than this per simulated second over the last 0.1 s (0: no guard)")
+      ->capture_default_str();
+  std::string progress = "auto";
+  app.add_option("--progress", progress,
+                 "a progress line on stderr about once a second (simulated time, real-time factor, steps, mode "
+                 "changes): auto (when stderr is a terminal), always or never")
+      ->check(CLI::IsMember({"auto", "always", "never"}))
+      ->capture_default_str();
   app.add_option("--max-recorded-values", max_recorded_values,
                  "refuse a run whose recording would hold more values (rows times columns) than this")
       ->capture_default_str();
@@ -118,7 +175,10 @@ int main(int argc, char** argv) {
   app.add_option("--blocks", blocks_type,
                  "print every block type's keys (or TYPE's alone) and exit; with --markdown, as docs/blocks.md")
       ->expected(0, 1)->type_name("[TYPE]");
-  app.add_flag("--markdown", markdown, "with --blocks: write the reference as Markdown (docs/blocks.md)");
+  bool units = false;
+  app.add_flag("--units", units, "print every unit a case or an argument may name, its size in internal units and its "
+                                 "dimension, and exit; with --markdown, as docs/units.md");
+  app.add_flag("--markdown", markdown, "with --blocks or --units: write the reference as Markdown (docs/blocks.md, docs/units.md)");
   app.add_option("--list", list_what,
                  "print the case's parameters, signals and metrics (or only parameters, signals or metrics) and exit")
       ->expected(0, 1)->type_name("[WHAT]");
@@ -128,6 +188,10 @@ int main(int argc, char** argv) {
     return ExitOnParseError(app, e, "diagram_run");
   }
   if (app.count("--blocks") > 0) return PrintBlockReference(blocks_type, markdown);
+  if (units) {
+    std::cout << (markdown ? UnitReferenceMarkdown() : UnitReferenceText());
+    return 0;
+  }
   if (case_path.empty()) {
     std::cerr << "diagram_run: the case is missing: diagram_run CASE.json [options] (--help lists them)\n";
     return 2;
@@ -148,6 +212,9 @@ int main(int argc, char** argv) {
     if (!(max_recorded_values > 0.0))
       throw InputError({Problem{Location{"--max-recorded-values " + FormatNumber(max_recorded_values), "", "", ""},
                                 "expected a positive number"}});
+    if (!(max_mode_rate >= 0.0))
+      throw InputError({Problem{Location{"--max-mode-rate " + FormatNumber(max_mode_rate), "", "", ""},
+                                "expected 0 (no guard) or a positive number of mode changes per second"}});
     if (max_wall > 0.0) StartWallClockLimit(max_wall);
     Case c = LoadCase(case_path);
     std::vector<CommandLineOption> given;
@@ -157,15 +224,32 @@ int main(int argc, char** argv) {
     LinkOptions options;
     for (const std::string& s : sets) options.overrides.push_back(ParseSetArgument(s));
     Model model = Link(c, options);
+    AddRecordArguments(model, c.record, records);
     if (app.count("--list") > 0) return PrintCaseListing(c, model, list_what);
     std::string unchecked = UncheckedBlocksText(model);
     if (!unchecked.empty()) std::cout << unchecked;
-    auto [result, summary] = RunCase(model, c, max_recorded_values);
+    const bool terminal = isatty(STDERR_FILENO) != 0;
+    ProgressLine line(progress == "always" || (progress == "auto" && terminal), terminal);
+    std::signal(SIGINT, OnInterrupt);
+    auto [result, summary] = [&] {
+      try {
+        return RunCase(model, c, max_recorded_values, &line, max_mode_rate);
+      } catch (...) {
+        line.Close();
+        throw;
+      }
+    }();
+    if (result.interrupted) {
+      line.Close();
+      summary["partial"] = true;
+    }
     Json given_options = {{"--allow-no-stop", allow_no_stop}, {"--check-tolerance", check_tolerance}};
     for (const CommandLineOption& o : given) given_options[FlagOf(*o.option)] = o.text;
+    if (!records.empty()) given_options["--record"] = records;
     if (max_wall > 0.0) given_options["--max-wall"] = max_wall;
+    if (app.count("--max-mode-rate") > 0) given_options["--max-mode-rate"] = max_mode_rate;
     summary["inputs"] = RunInputsJson(c, case_path, sets, given_options);
-    if (check_tolerance) {
+    if (check_tolerance && !result.interrupted) {
       // The same case at a tenth of the tolerances: a metric moving by more than 0.1 % lies on
       // a path the tolerance chooses (the stop bifurcates), and is reported as a range.
       Case tight = c;
@@ -195,6 +279,13 @@ int main(int argc, char** argv) {
     text.insert(text.find('\n') + 1, "  " + SolverSettingsText(c.run) + "\n");
     std::cout << text;
     if (!out_path.empty()) std::cout << "  recorded " << result.recording.rows.size() << " rows to " << out_path << "\n";
+    if (result.interrupted) {
+      std::cerr << "diagram_run: interrupted (Ctrl-C) at t = " << FormatNumber(result.t_final, 8) << " s of "
+                << FormatNumber(c.run.t_end) << " s: the outputs hold the run up to there"
+                << (out_path.empty() && summary_path.empty() ? " (none was asked for)" : "")
+                << ", marked partial (\"partial\": true in the summary)\n";
+      return 130;
+    }
     if (summary.contains("stopped") && !summary["stopped"].get<bool>() && !allow_no_stop) return 3;
     return 0;
   } catch (const std::exception& e) {

@@ -262,4 +262,10 @@ Unit ParseUnit(const std::string& text) {
   return UnitParser(text).Parse();
 }
 
+std::vector<Unit> UnitTable() {
+  std::vector<Unit> units;
+  for (const auto& [name, unit] : Table()) units.push_back(Unit{unit.factor, unit.dimension, name});
+  return units;
+}
+
 }  // namespace skidflow

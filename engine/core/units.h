@@ -15,6 +15,7 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
 namespace skidflow {
 
@@ -61,5 +62,9 @@ struct Unit {
 // or negative) number, parentheses, and "1" or "" or "-" for dimensionless.
 // Throws std::invalid_argument with a message naming the position and the bad part.
 Unit ParseUnit(const std::string& text);
+
+// Every name of the table, sorted, each with its factor and dimension (its text is the name):
+// docs/units.md, and the plot scripts' unit conversions, are written from it.
+std::vector<Unit> UnitTable();
 
 }  // namespace skidflow

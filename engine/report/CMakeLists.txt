@@ -8,4 +8,5 @@ skidflow_layer(skidflow_report
     study_table.cpp
     study_journal.cpp
     case_listing.cpp
+    unit_reference.cpp
   DEPENDS skidflow_study)

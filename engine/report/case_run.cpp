@@ -4,8 +4,11 @@
 
 namespace skidflow {
 
-CaseRun RunCase(const Model& model, const Case& the_case, double max_recorded_values) {
+CaseRun RunCase(const Model& model, const Case& the_case, double max_recorded_values, RunMonitor* monitor,
+                double max_mode_rate) {
   Simulation simulation(model, the_case.run, the_case.record, the_case.metrics);
+  simulation.set_monitor(monitor);
+  simulation.set_max_mode_rate(max_mode_rate);
   if (std::string problem = RecordingSizeProblem(the_case.run, the_case.record, simulation.recorded_columns(),
                                                  max_recorded_values);
       !problem.empty())

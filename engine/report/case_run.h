@@ -17,6 +17,9 @@ struct CaseRun {
 
 // Throws InputError (bad settings, a recording of more than `max_recorded_values` values, at the
 // case's "record") or SimulationError. Safe to call from several threads at once on one model.
-CaseRun RunCase(const Model& model, const Case& the_case, double max_recorded_values = kMaxRecordedValues);
+// `monitor`, if any, watches the run (engine/run/run_monitor.h); `max_mode_rate` is the chatter
+// guard's bound (engine/run/run_limits.h).
+CaseRun RunCase(const Model& model, const Case& the_case, double max_recorded_values = kMaxRecordedValues,
+                RunMonitor* monitor = nullptr, double max_mode_rate = kMaxModeRate);
 
 }  // namespace skidflow

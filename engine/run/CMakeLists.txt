@@ -17,6 +17,7 @@ skidflow_layer(skidflow_run
     hold_states.cpp
     bandwidth.cpp
     run_limits.cpp
+    recorded_units.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/native_kernels_text.cpp
   DEPENDS skidflow_model skidflow_solvers Eigen3::Eigen ${CMAKE_DL_LIBS})
 # The compiler that builds skidflow also compiles models for native evaluation.

@@ -1,5 +1,7 @@
 #include "engine/run/run_limits.h"
 
+#include <algorithm>
+
 #include "engine/core/error.h"
 
 namespace skidflow {
@@ -24,6 +26,46 @@ std::string RecordingSizeProblem(const RunSettings& run, const RecordSettings& r
                                 : "every step") +
          "), more than the " + FormatNumber(max_values, 3) +
          " allowed: record fewer signals or at a longer interval, or allow more with --max-recorded-values";
+}
+
+ChatterGuard::ChatterGuard(const Model& model, double max_rate) : model_(model), max_rate_(max_rate) {
+  for (const auto& b : model.blocks())
+    if (b->num_modes() > 0) blocks_.push_back(b.get());
+}
+
+void ChatterGuard::Note(double t, const std::vector<double>& before, const std::vector<double>& after) {
+  std::vector<int> switched;
+  for (std::size_t k = 0; k < blocks_.size(); ++k) {
+    const int first = blocks_[k]->mode_index(), count = blocks_[k]->num_modes();
+    for (int i = first; i < first + count; ++i)
+      if (!(before[static_cast<std::size_t>(i)] == after[static_cast<std::size_t>(i)])) {
+        switched.push_back(static_cast<int>(k));
+        break;
+      }
+  }
+  window_.emplace_back(t, std::move(switched));
+  while (!window_.empty() && window_.front().first < t - kChatterWindow) window_.pop_front();
+  const long changes = static_cast<long>(window_.size());
+  const double span = std::min(kChatterWindow, t - window_.front().first);
+  if (changes < kChatterMinimum || static_cast<double>(changes) <= max_rate_ * kChatterWindow) return;
+  // The blocks that switched most in the window, at most three.
+  std::vector<long> counts(blocks_.size(), 0);
+  for (const auto& [when, which] : window_)
+    for (int k : which) ++counts[static_cast<std::size_t>(k)];
+  std::vector<std::size_t> order;
+  for (std::size_t k = 0; k < counts.size(); ++k)
+    if (counts[k] > 0) order.push_back(k);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return counts[a] > counts[b]; });
+  std::string which;
+  for (std::size_t i = 0; i < order.size() && i < 3; ++i)
+    which += std::string(i ? "; " : "") + Model::Describe(*blocks_[order[i]]) + " " + std::to_string(counts[order[i]]) + " times";
+  if (which.empty()) which = "no block's mode (a state reset by a limit)";
+  throw SimulationError(
+      t, "chatter: " + std::to_string(changes) + " mode changes in the last " + FormatNumber(span, 3) +
+             " s of simulated time, above the bound of " + FormatNumber(max_rate_) + " per simulated second (" +
+             FormatNumber(max_rate_ * kChatterWindow) + " in " + FormatNumber(kChatterWindow) + " s); switching: " + which +
+             ". A switching block without hysteresis, or a tolerance too loose to resolve its switching: tighten "
+             "rtol, or raise the bound with --max-mode-rate (0: no guard)");
 }
 
 }  // namespace skidflow

@@ -1,10 +1,15 @@
 // Limits on what one run may cost, checked before it starts: the size of its recording, and
-// the model size above which native evaluation is not worth its compilation.
+// the model size above which native evaluation is not worth its compilation; and, while it
+// runs, the chatter guard.
 #pragma once
 
 #include <cstddef>
+#include <deque>
 #include <string>
+#include <utility>
+#include <vector>
 
+#include "engine/model/model.h"
 #include "engine/spec/case.h"
 
 namespace skidflow {
@@ -26,5 +31,31 @@ double EstimatedRecordedRows(const RunSettings& run, const RecordSettings& recor
 // Why recording `columns` signals (with the time) would exceed `max_values`, or "".
 std::string RecordingSizeProblem(const RunSettings& run, const RecordSettings& record,
                                  std::size_t columns, double max_values);
+
+// The chatter guard: a run whose mode changes (accepted steps after which some block
+// switched) exceed `max_rate` per simulated second, counted over the last kChatterWindow of
+// simulated time and at least kChatterMinimum of them, is stopped with a SimulationError naming
+// the time, the rate and the blocks that switched most. A bound of 0 turns it off.
+inline constexpr double kChatterWindow = 0.1;  // s of simulated time
+inline constexpr long kChatterMinimum = 50;
+// The default bound: over a hundred times an antiskid's own switching. On-off cycling at 1-4 Hz
+// (domain notes, electrical on-off) switches at most 8 times a second; the F-111 stops switch
+// at most 59 times in 15 s (on-off mechanical, dry).
+inline constexpr double kMaxModeRate = 1000.0;  // per simulated second
+
+class ChatterGuard {
+ public:
+  ChatterGuard(const Model& model, double max_rate);
+  bool active() const { return max_rate_ > 0.0 && !blocks_.empty(); }
+  // After UpdateModes switched something at time t: `before` and `after` are the mode arrays.
+  // Throws SimulationError when the rate is exceeded.
+  void Note(double t, const std::vector<double>& before, const std::vector<double>& after);
+
+ private:
+  const Model& model_;
+  double max_rate_;
+  std::vector<const Block*> blocks_;          // the blocks with modes
+  std::deque<std::pair<double, std::vector<int>>> window_;  // time, the blocks (indices) that switched
+};
 
 }  // namespace skidflow

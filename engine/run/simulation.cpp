@@ -9,6 +9,7 @@
 #include "engine/core/error.h"
 #include "engine/model/jacobian_pattern.h"
 #include "engine/run/native_evaluation.h"
+#include "engine/run/recorded_units.h"
 #include "engine/run/run_limits.h"
 #include "engine/run/trim.h"
 #include "engine/solvers/registry.h"
@@ -76,17 +77,26 @@ Simulation::Simulation(const Model& model, const RunSettings& run, const RecordS
   CheckRunSettings(run_, record_);  // the settings the stepper gets are the table's, checked
   Diagnostics d;
   if (record_.signals.empty()) {
-    for (int i = 0; i < model_.num_signals(); ++i)
-      if (model_.signals()[i].interface) record_slots_.push_back(i);
-    if (record_slots_.empty())  // a diagram without an interface: everything
-      for (int i = 0; i < model_.num_signals(); ++i) record_slots_.push_back(i);
+    record_slots_ = DefaultRecordedSlots(model_);
+    for (int slot : record_slots_) record_units_.push_back(model_.signals()[slot].unit);
   } else {
     for (std::size_t i = 0; i < record_.signals.size(); ++i) {
-      int slot = model_.FindSignal(record_.signals[i]);
+      const RecordedSignalText asked = SplitRecordedSignal(record_.signals[i]);  // "VF:kt"
+      int slot = model_.FindSignal(asked.name);
       Location at = record_.where;
       at.pointer += "/signals/" + std::to_string(i);
-      if (slot < 0) d.Add(at, "no signal '" + record_.signals[i] + "' to record" + model_.SignalHint(record_.signals[i]));
-      else record_slots_.push_back(slot);
+      if (i < record_.signal_where.size() && !(record_.signal_where[i].file.empty() && record_.signal_where[i].pointer.empty()))
+        at = record_.signal_where[i];  // a --record argument
+      if (slot < 0) {
+        d.Add(at, "no signal '" + asked.name + "' to record" + model_.SignalHint(asked.name));
+        continue;
+      }
+      try {
+        record_units_.push_back(RecordingUnit(asked.name, model_.signals()[slot].unit, asked.unit));
+        record_slots_.push_back(slot);
+      } catch (const std::invalid_argument& e) {
+        d.Add(at, e.what());
+      }
     }
   }
   if (!run_.stop.empty()) {
@@ -159,7 +169,7 @@ void Simulation::Record(double t, const double* y, Recording& recording) const {
   std::vector<double> row;
   row.reserve(record_slots_.size() + 1);
   row.push_back(t);
-  for (int slot : record_slots_) row.push_back(model_.signals()[slot].unit.FromInternal(y[slot]));
+  for (std::size_t k = 0; k < record_slots_.size(); ++k) row.push_back(record_units_[k].FromInternal(y[record_slots_[k]]));
   recording.rows.push_back(std::move(row));
 }
 
@@ -217,9 +227,9 @@ RunResult Simulation::Run(RunState& state) {
   Recording& rec = result.recording;
   rec.names.push_back("t");
   rec.units.push_back(ParseUnit("s"));
-  for (int slot : record_slots_) {
-    rec.names.push_back(model_.signals()[slot].name);
-    rec.units.push_back(model_.signals()[slot].unit);
+  for (std::size_t k = 0; k < record_slots_.size(); ++k) {
+    rec.names.push_back(model_.signals()[record_slots_[k]].name);
+    rec.units.push_back(record_units_[k]);
   }
   const int n = model_.num_states();
   System system(model_, state);
@@ -248,6 +258,17 @@ RunResult Simulation::Run(RunState& state) {
   if (metrics_) metrics_->Update(t, state.y.data());
   const double interval = record_.interval;
   long next_record = 1;
+  ChatterGuard chatter(model_, max_mode_rate_);
+  std::vector<double> modes_before;  // for the chatter guard: the modes before a switch
+  RunProgress progress{t, run_.t_start, run_.t_end, 0.0, 0, 0};
+  auto watch = [&](bool finished) {  // the monitor, if any: false ends the run
+    if (monitor_ == nullptr) return true;
+    progress.t = t;
+    progress.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    progress.steps = stepper->stats().steps;
+    progress.mode_changes = result.mode_changes;
+    return monitor_->Continue(progress, finished);
+  };
   result.stop_reason = "end time";
   if (StopHolds(state.y.data(), t)) {
     result.stop_reason = "stop condition '" + run_.stop + "' holds at the start";
@@ -316,8 +337,10 @@ RunResult Simulation::Run(RunState& state) {
     // Modes switch before the step's end is recorded, so a recorded instant shows the values
     // that hold from it on (a step source shows its new value at its switching time).
     if (kept) std::copy(y1.begin(), y1.end(), state.y.begin());
+    if (chatter.active()) modes_before.assign(state.modes.begin(), state.modes.end());
     if (model_.UpdateModes(state, t, x.data())) {
       ++result.mode_changes;
+      if (chatter.active()) chatter.Note(t, modes_before, state.modes);
       model_.Evaluate(state, t, x.data(), f.data());
       stepper->Restart();
       Check(state, t, x.data(), f.data());
@@ -330,7 +353,16 @@ RunResult Simulation::Run(RunState& state) {
     }
     if (metrics_) metrics_->Update(t, state.y.data());
     result.t_final = t;
+    if (!watch(false)) {
+      // Ended from outside (Ctrl-C): the step's end is the last row (recorded above when it fell
+      // on the interval; else recorded now, so the recording reaches where the run got to).
+      if (rec.rows.empty() || rec.rows.back()[0] != t) Record(t, state.y.data(), rec);
+      result.interrupted = true;
+      result.stop_reason = "interrupted at t = " + FormatNumber(t, 8) + " s";
+      break;
+    }
   }
+  if (!result.interrupted) watch(true);
   result.stats = stepper->stats();
   if (metrics_) result.metrics = metrics_->Finish(t, state.y.data(), rec.rows);
   result.final_state = x;

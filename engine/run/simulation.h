@@ -16,6 +16,8 @@
 #include "engine/model/model.h"
 #include "engine/solvers/stepper.h"
 #include "engine/run/metrics.h"
+#include "engine/run/run_limits.h"
+#include "engine/run/run_monitor.h"
 #include "engine/run/trim.h"
 
 namespace skidflow {
@@ -33,6 +35,7 @@ struct RunResult {
   StepperStats stats;
   long output_evaluations = 0;  // evaluations made for recording and locating the stop
   long mode_changes = 0;        // accepted steps after which some block switched mode
+  bool interrupted = false;     // ended early by the run's monitor (Ctrl-C): what was recorded so far
   double wall_seconds = 0.0;  // the run itself, after any native code was built
   std::string evaluation;     // "interpreted", "native (compiled now)" or "native (cached)"
   double native_build_seconds = 0.0;
@@ -57,6 +60,11 @@ class Simulation {
   RunResult Run();
   // The columns of the recording: the time and each recorded signal.
   std::size_t recorded_columns() const { return record_slots_.size() + 1; }
+  // Called after every accepted step (engine/run/run_monitor.h); nullptr for none. Not owned.
+  void set_monitor(RunMonitor* monitor) { monitor_ = monitor; }
+  // The chatter guard's bound, mode changes per simulated second (engine/run/run_limits.h:
+  // kMaxModeRate unless set); 0 for no guard.
+  void set_max_mode_rate(double rate) { max_mode_rate_ = rate; }
   // Runs from state.initial (which Model::SetInitialValues may have set for this run alone).
   // Leaves in `state` the run's end (time, states, signals, modes, counters), and in
   // state.initial the state it started from after the trim. Evaluates natively if the run
@@ -77,6 +85,7 @@ class Simulation {
   RunSettings run_;
   RecordSettings record_;
   std::vector<int> record_slots_;
+  std::vector<Unit> record_units_;  // each recorded signal's: its declared unit unless asked
   bool has_stop_ = false;
   bool stop_uses_time_ = false;  // it names t, bound to the slot after the signals
   ExpressionProgram stop_;
@@ -85,6 +94,8 @@ class Simulation {
   };
   std::vector<TrimStage> trim_;  // solved in order
   std::unique_ptr<Metrics> metrics_;
+  RunMonitor* monitor_ = nullptr;
+  double max_mode_rate_ = kMaxModeRate;
   std::vector<double> x0_, f0_, x1_, f1_, scratch_x_, scratch_f_;
 };
 

@@ -7,7 +7,7 @@
 //     "initial": {"brake.XP": 0.0},
 //     "run": {"solver": "dopri5", "rtol": 1e-6, "atol": 1e-9, "max_step": 0.01,
 //             "dt": 1e-4, "t_end": 10, "stop": "VF <= 1[ft/s]", "evaluation": "native"},
-//     "record": {"signals": ["VF", "brake.XP"], "interval": 0.01},
+//     "record": {"signals": ["VF:kt", "brake.XP"], "interval": 0.01},
 //     "trim": [{"vary": ["Z", "ZWM"], "zero": ["ZD", "ZWMD"]}] }   (stages, solved in order)
 //
 // Diagram paths are relative to the file that names them. An instance's interface signals bind
@@ -85,9 +85,15 @@ struct RunSettings : StepperSettings {
 };
 
 struct RecordSettings {
-  std::vector<std::string> signals;  // empty: every interface signal (every signal if none)
+  // "NAME" or "NAME:UNIT" (engine/run/recorded_units.h); empty: every interface signal
+  // (every signal if none)
+  std::vector<std::string> signals;
   double interval = 0.0;             // 0: every accepted step
   Location where;
+  // Where signals[i] was given, for those given elsewhere than in the case's "record" (a
+  // --record argument); for the others (i at or past the end, or an empty file and pointer)
+  // it is `where` + "/signals/i".
+  std::vector<Location> signal_where;
 };
 
 struct Case {

@@ -72,7 +72,8 @@ class Case:
     def run(self, record=(), units=None, max_recorded_values=MAX_RECORDED_VALUES, **options) -> Run:
         """Runs the case to its stop condition or end time.
 
-        record: signals to record besides the case's own; units: signal -> unit to return it
+        record: signals to record besides the case's own, "NAME" or "NAME:UNIT" as
+        diagram_run's --record takes them ("VF:kt"); units: signal -> unit to return it
         in ("kt", "psi", "ft"); options: diagram_run's run options by name (rtol=1e-8,
         solver="cvode", t_end=40), checked as the command line's are."""
         texts = {name: _text(name, value, "run option") for name, value in options.items()}

@@ -5,6 +5,7 @@
 #include <pybind11/stl.h>
 
 #include "engine/model/linker.h"
+#include "engine/run/recorded_units.h"
 #include "engine/report/summary.h"
 #include "engine/spec/loader.h"
 #include "engine/spec/run_options.h"
@@ -80,12 +81,11 @@ RunData CaseHandle::Run(const std::vector<std::string>& record, const std::map<s
     given.push_back(CommandLineOption{option, text});
   }
   std::vector<std::string> notes = ApplyCommandLineOptions(given, c);
-  // The case's own signals stay recorded (its metrics may read them); `record` adds to them.
-  // A case that records nothing by name records every interface signal; `record` then names all.
-  for (const std::string& name : record)
-    if (std::find(c.record.signals.begin(), c.record.signals.end(), name) == c.record.signals.end())
-      c.record.signals.push_back(name);
   std::shared_ptr<const Model> model = model_;  // kept by this run whatever a set does meanwhile
+  // The case's own signals stay recorded (its metrics may read them); `record` adds to them,
+  // "VF:kt" as diagram_run's --record. A case that records nothing by name records every
+  // interface signal; `record` then names all.
+  AddRecordArguments(*model, c.record, record, "record", false);
   std::map<std::string, Unit> checked = CheckUnits(*model, units);
   Json given_options = Json::object();  // as diagram_run's summary records its flags
   const std::vector<std::string> sets = set_texts_;  // a set on another thread may change them

@@ -5,6 +5,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include "engine/run/recorded_units.h"
 #include "python/src/errors.h"
 
 namespace py = pybind11;
@@ -49,24 +50,17 @@ std::map<std::string, Unit> CheckUnits(const Model& model, const std::map<std::s
   Diagnostics d;
   std::map<std::string, Unit> units;
   for (const auto& [name, text] : asked) {
-    const std::string where = "units['" + name + "'] = '" + text + "'";
-    Unit unit;
-    try {
-      unit = ParseUnit(text);
-    } catch (const std::invalid_argument& e) {
-      d.Add(Location{where, "", "", ""}, e.what());
+    const Location where{"units['" + name + "'] = '" + text + "'", "", "", ""};
+    const int slot = name == "t" ? -1 : model.FindSignal(name);
+    if (name != "t" && slot < 0) {
+      d.Add(where, "the model has no signal '" + name + "'");
       continue;
     }
-    const int slot = name == "t" ? -1 : model.FindSignal(name);
-    const Unit declared = name == "t" ? ParseUnit("s") : slot >= 0 ? model.signals()[slot].unit : Unit{};
-    if (name != "t" && slot < 0)
-      d.Add(Location{where, "", "", ""}, "the model has no signal '" + name + "'");
-    else if (unit.dimension != declared.dimension)
-      d.Add(Location{where, "", "", ""}, "'" + name + "' is in " + (declared.text.empty() ? "1" : declared.text) + " (" +
-                                             declared.dimension.ToString() + "), '" + text + "' is " +
-                                             unit.dimension.ToString());
-    else
-      units[name] = unit;
+    try {  // as a recorded signal's unit is checked (engine/run/recorded_units.h)
+      units[name] = RecordingUnit(name, name == "t" ? ParseUnit("s") : model.signals()[slot].unit, text);
+    } catch (const std::invalid_argument& e) {
+      d.Add(where, e.what());
+    }
   }
   d.ThrowIfAny();
   return units;
