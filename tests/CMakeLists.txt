@@ -71,6 +71,7 @@ add_executable(skidflow_tests
   tools/hostile_cli_test.cpp
   tools/twin_test.cpp
   tools/record_units_test.cpp
+  tools/run_progress_test.cpp
   study/sampling_test.cpp
   study/study_spec_test.cpp
   study/diagram_study_test.cpp

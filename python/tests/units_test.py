@@ -53,6 +53,21 @@ class UnitsTest(unittest.TestCase):
         self.assertIn("units['VF'] = 'psi': 'VF' is in in/s", message)
         self.assertIn("units['XF'] = 'furlong'", message)
 
+    def test_record_takes_diagram_runs_spelling(self):
+        # record=["VF:kt"], as diagram_run --record VF:kt: the case's VF is recorded in knots,
+        # not twice; a signal the case does not record is added in the unit given.
+        run = skidflow.load(F111).run(t_end=2, record=["VF:kt", "FB:kN"])
+        self.assertEqual(run.units["VF"], "kt")
+        self.assertEqual(run.units["FB"], "kN")
+        self.assertEqual(run.signals.count("VF"), 1)
+        numpy.testing.assert_allclose(run["VF"], self.declared["VF"] / IN_PER_S_PER_KT, rtol=1e-15)
+        numpy.testing.assert_allclose(run["FB"], self.asked["FB"], rtol=1e-15)
+
+    def test_a_recorded_unit_of_another_dimension_is_refused(self):
+        with self.assertRaises(skidflow.InputError) as raised:
+            skidflow.load(F111).run(t_end=2, record=["VF:psi"])
+        self.assertIn("record VF:psi: 'VF' is in in/s", str(raised.exception))
+
 
 if __name__ == "__main__":
     unittest.main()

@@ -114,9 +114,10 @@ class MuSlipTest(unittest.TestCase):
             self.assertAlmostEqual(hand, peak, delta=1e-5)
             # The sweep's points are 0.001 apart in slip ratio, 2.03 in/s at 100 kt: within 1e-4 of the peak.
             self.assertAlmostEqual(max(mu), hand, delta=1e-4, msg=surface)
-            # MUPK, the diagram's own peak from eight creep speeds (eq 9.13), lies at or below it, within 1 %.
-            self.assertLessEqual(mupk, max(mu) + 1e-12)
-            self.assertGreater(mupk, 0.99 * max(mu))
+            # MUPK, the diagram's own peak from eight creep speeds (eq 9.13), lies at or below the
+            # hand peak (a 0.001 in/s grid, so within 1e-8 of the true one) and within 1 % of it.
+            self.assertLessEqual(mupk, hand + 1e-8)
+            self.assertGreater(mupk, 0.99 * hand)
             self.assertEqual((sr[0], sr[-1]), (0.0, 1.0))
 
     def test_the_plot_draws_the_curve_and_the_trajectory_coloured_by_time(self):
