@@ -68,7 +68,7 @@ class ProgressLine : public RunMonitor {
       std::string line = "t = " + FormatNumber(p.t, 6) + " s of " + FormatNumber(p.t_end, 6) + " s (" +
                          FormatNumber(span > 0 ? 100.0 * done / span : 100.0, 3) + " %), " +
                          FormatNumber(p.wall_seconds > 0 ? done / p.wall_seconds : 0.0, 3) + "x real time, " +
-                         std::to_string(p.steps) + " steps, " + std::to_string(p.mode_changes) + " mode changes";
+                         std::to_string(p.steps) + " steps, mode changes " + std::to_string(p.mode_changes);
       if (terminal_) std::fprintf(stderr, "\r%s\033[K%s", line.c_str(), finished ? "\n" : "");
       else std::fprintf(stderr, "%s\n", line.c_str());
       std::fflush(stderr);

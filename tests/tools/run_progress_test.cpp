@@ -16,9 +16,10 @@ const std::string kExample = SourcePath("cases/examples/spring_mass_damper.json"
 TEST_CASE("diagram_run --progress always writes the progress line to stderr, never none", "[cli][progress]") {
   CommandResult r = RunCommand(kRun + " " + kExample + " --progress always");
   REQUIRE(r.status == 0);
-  // The last line, at the end: the case's t_end is 0.05 s.
+  // The last line, at the end: the case's t_end is 0.05 s; the one mode change is the force's
+  // step down at TREL = 0.03 s (diagrams/examples/force_ramp.json).
   CHECK_THAT(r.err, Contains("t = 0.05 s of 0.05 s (100 %), ") && Contains("x real time, ") &&
-                        Contains(" steps, 0 mode changes"));
+                        Contains(" steps, mode changes 1"));
   CommandResult quiet = RunCommand(kRun + " " + kExample + " --progress never");
   REQUIRE(quiet.status == 0);
   CHECK(quiet.err.empty());
