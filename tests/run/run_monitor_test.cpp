@@ -51,9 +51,11 @@ TEST_CASE("the chatter guard stops a run switching faster than its bound and nam
     FAIL("the chattering run was not stopped");
   } catch (const SimulationError& e) {
     // The default bound, 1000 per second, allows 100 changes in the 0.1 s window: the 101st,
-    // at about t = 1e-4 + 100 * 2e-4 = 0.0201 s, trips it (a step of 1e-5 s late at most per change).
+    // at about t = 1e-4 + 100 * 2e-4 = 0.0201 s, trips it. A switch comes at the first step at
+    // or past its threshold, so each change is up to two steps of 1e-5 s late (the overshoot
+    // past the last threshold, and the rounding of the summed steps).
     CHECK(e.time() >= 0.0201 - 1e-9);
-    CHECK(e.time() <= 0.0201 + 101 * 1e-5);
+    CHECK(e.time() <= 0.0201 + 101 * 2e-5);
     CHECK_THAT(e.what(), Contains("chatter: 101 mode changes in the last") &&
                              Contains("above the bound of 1000 per simulated second (100 in 0.1 s)") &&
                              Contains("block R.1") && Contains("[relay -> U] 101 times") &&
@@ -67,8 +69,9 @@ TEST_CASE("the chatter guard lets a run switching below its bound finish, and 0 
   below.set_max_mode_rate(6000.0);  // above the loop's 5000 per second
   RunResult r = below.Run();
   CHECK(r.t_final == Approx(0.3));
-  // About 0.3 * 5000 = 1500 changes (each switch a step late at most: 20 or 21 steps a crossing).
-  CHECK(r.mode_changes >= 1400);
+  // About 0.3 * 5000 = 1500 changes, fewer as each is up to two steps late (20 to 22 steps a
+  // crossing): 0.3 / 2.2e-4 = 1363 at the fewest.
+  CHECK(r.mode_changes >= 1363);
   CHECK(r.mode_changes <= 1501);
   Simulation off(m, Rk4(0.3), RecordSettings{});
   off.set_max_mode_rate(0.0);
