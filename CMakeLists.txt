@@ -22,6 +22,11 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(SKIDFLOW_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
   -Wno-restrict)  # GCC 12 reports std::string concatenation falsely (GCC bug 105329)
 
+# libFuzzer targets (tests/fuzz, run by tools/fuzz.sh): off by default, they need clang. On,
+# the layers are built with libFuzzer's coverage instrumentation, which the tests linked
+# against them ignore, so one sanitizer build serves both (the "sanitize" preset).
+option(SKIDFLOW_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang; see the sanitize preset)" OFF)
+
 # One static library per layer, each linking only the layers below it, so that an include
 # pointing upward fails to link (tools/check_layers.py checks the includes themselves):
 #   core < expr < blocks < solvers < spec < model < run < study < report < tools
@@ -31,6 +36,9 @@ function(skidflow_layer name)
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(${name} PUBLIC ${LAYER_DEPENDS})
   target_compile_options(${name} PRIVATE ${SKIDFLOW_WARNINGS})
+  if(SKIDFLOW_FUZZ)
+    target_compile_options(${name} PRIVATE -fsanitize=fuzzer-no-link)
+  endif()
 endfunction()
 
 add_subdirectory(engine/core)
@@ -93,8 +101,6 @@ if(benchmark_FOUND)
   target_compile_definitions(bench_linear PRIVATE SKIDFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
-# libFuzzer targets (tests/fuzz, run by tools/fuzz.sh): off by default, they need clang.
-option(SKIDFLOW_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang; see the fuzz preset)" OFF)
 if(SKIDFLOW_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets (tests/fuzz, the "fuzz" preset: clang with the address and
-# undefined-behaviour sanitizers) and runs each for SECONDS (default 60), seeded from the
-# repository's own diagrams, cases and expressions. Prints each target's execution count; exits
-# non-zero on a finding, which libFuzzer saves as build-fuzz/findings/<target>/crash-*.
+# Builds the libFuzzer targets (tests/fuzz, in the "sanitize" preset's tree build-san: clang
+# with the address and undefined-behaviour sanitizers) and runs each for SECONDS (default 60),
+# seeded from the repository's own diagrams, cases and expressions. Prints each target's
+# execution count; exits non-zero on a finding, which libFuzzer saves as
+# build-san/findings/<target>/crash-*.
 #   tools/fuzz.sh [SECONDS] [TARGET...]     TARGET: json, expression, case (default: all)
 # Needs Debian's clang and libclang-rt-14-dev (apt-get install -y clang libclang-rt-14-dev).
 set -euo pipefail
@@ -12,11 +13,11 @@ shift || true
 targets=("$@")
 [ ${#targets[@]} -eq 0 ] && targets=(json expression case)
 
-cmake --preset fuzz >/dev/null
-cmake --build build-fuzz -j2 --target "${targets[@]/#/fuzz_}"
+cmake --preset sanitize >/dev/null
+cmake --build build-san -j2 --target "${targets[@]/#/fuzz_}"
 
 # Seeds: every JSON file of diagrams/ and cases/, and every expression written in them.
-seeds=build-fuzz/seeds
+seeds=build-san/seeds
 rm -rf "$seeds" && mkdir -p "$seeds/json" "$seeds/expression"
 find diagrams cases -name '*.json' -print0 | xargs -0 -I{} sh -c 'cp "$1" "$2/$(echo "$1" | tr / _)"' _ {} "$seeds/json"
 python3 - "$seeds/expression" <<'PY'
@@ -41,13 +42,13 @@ status=0
 for t in "${targets[@]}"; do
   seed=$seeds/json
   [ "$t" = expression ] && seed=$seeds/expression
-  mkdir -p "build-fuzz/corpus/$t" "build-fuzz/findings/$t"
-  log=build-fuzz/fuzz_$t.log
+  mkdir -p "build-san/corpus/$t" "build-san/findings/$t"
+  log=build-san/fuzz_$t.log
   # -timeout: an input taking 10 s is a hang, itself a finding; -rss_limit_mb likewise for memory.
-  if ! "build-fuzz/tests/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
-        -artifact_prefix="build-fuzz/findings/$t/" "build-fuzz/corpus/$t" "$seed" >"$log" 2>&1; then
+  if ! "build-san/tests/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+        -artifact_prefix="build-san/findings/$t/" "build-san/corpus/$t" "$seed" >"$log" 2>&1; then
     status=1
-    echo "fuzz_$t: FINDING, see $log and build-fuzz/findings/$t/"
+    echo "fuzz_$t: FINDING, see $log and build-san/findings/$t/"
   fi
   runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
   echo "fuzz_$t: $runs executions in $seconds s"

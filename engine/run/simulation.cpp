@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 
 #include "engine/core/error.h"
 #include "engine/model/jacobian_pattern.h"
@@ -24,9 +25,13 @@ constexpr std::uint64_t kExponentBits = 0x7ff0000000000000ULL, kExponentOne = 1U
 class Simulation::System : public OdeSystem {
  public:
   System(const Model& model, RunState& state)
-      : model_(model), state_(state), pattern_(FindJacobianPattern(model)) {}
+      : model_(model), state_(state) {}
   int size() const override { return model_.num_states(); }
-  const JacobianPattern* pattern() const override { return &pattern_; }
+  // Built when a solver first asks (only CVODE does): an explicit method never pays for it.
+  const JacobianPattern* pattern() const override {
+    if (!pattern_) pattern_ = FindJacobianPattern(model_);
+    return &*pattern_;
+  }
   int num_roots() const override { return model_.num_roots(); }
   // Evaluates the model for the switching functions, and keeps the point: CVODE asks for
   // them at the end of each step, and the simulation then asks for the derivative there.
@@ -60,7 +65,7 @@ class Simulation::System : public OdeSystem {
  private:
   const Model& model_;
   RunState& state_;
-  JacobianPattern pattern_;
+  mutable std::optional<JacobianPattern> pattern_;
   bool RootPointIs(double t, const double* x) const {
     return root_point_valid_ && t == root_t_ && std::equal(root_x_.begin(), root_x_.end(), x);
   }

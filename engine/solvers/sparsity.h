@@ -20,6 +20,15 @@ struct JacobianPattern {
     for (const auto& rows : rows_of_column) n += static_cast<long>(rows.size());
     return n;
   }
+  // The integers the pattern holds (its row lists and groups, as allocated), and those its
+  // construction held at its largest, pattern included: both proportional to the nonzeros.
+  long stored_entries() const {
+    long n = 0;
+    for (const auto& rows : rows_of_column) n += static_cast<long>(rows.capacity());
+    for (const auto& group : groups) n += static_cast<long>(group.capacity());
+    return n;
+  }
+  long construction_entries = 0;
 };
 
 }  // namespace skidflow

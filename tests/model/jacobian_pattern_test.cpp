@@ -1,13 +1,15 @@
 // The Jacobian pattern read off the diagrams (engine/model/jacobian_pattern.h). Its facts: a
 // derivative outside the pattern of a state does not change, to the last bit, when that state
 // is perturbed (the entries left out are exactly zero); the column groups partition the states
-// and no two columns of a group share a row; a hand-built chain has the hand-derived pattern.
+// and no two columns of a group share a row; a hand-built chain has the hand-derived pattern;
+// a 20,000-state chain is held in storage proportional to its nonzeros.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <cmath>
 
 #include "engine/model/jacobian_pattern.h"
+#include "engine/spec/diagram.h"
 #include "tests/test_support.h"
 
 using namespace skidflow;
@@ -83,4 +85,32 @@ TEST_CASE("the Jacobian pattern of a hand-built chain", "[jacobian]") {
   CHECK(p.rows_of_column[x3] == std::vector<int>{x3});
   CHECK(p.nonzeros() == 5);
   RequirePatternHoldsAndGroupsPartition(model);
+}
+
+TEST_CASE("the Jacobian pattern of a 20,000-state chain is held in proportion to its nonzeros", "[jacobian]") {
+  // X0' = (U - X0)/tau, Xk' = (X(k-1) - Xk)/tau: derivative k depends on states k-1 and k, so
+  // by hand column j has rows j and j+1 (the last only j), 2n - 1 nonzeros, and the columns
+  // fall into two groups, even and odd. The dense bitsets this replaced held n^2 bits
+  // (12.5 million integers here); the bound below is a few integers per nonzero and per signal.
+  const int n = static_cast<int>(kMaxModelBlocks);
+  std::string blocks;
+  for (int k = 0; k < n; ++k)
+    blocks += std::string(k ? ", " : "") + R"({"id": ")" + std::to_string(k) + R"(", "type": "lag", "out": "X)" +
+              std::to_string(k) + R"(", "unit": "1", "in": ")" + (k ? "X" + std::to_string(k - 1) : "U") +
+              R"(", "tau": 1, "initial": 0})";
+  Model model = LinkDiagramText(DiagramJson(blocks, "", R"({"name": "U", "unit": "1"})"));
+  REQUIRE(model.num_states() == n);
+  JacobianPattern p = FindJacobianPattern(model);
+  CHECK(p.nonzeros() == 2L * n - 1);
+  CHECK(p.groups.size() == 2);
+  auto state_of = [&](int k) { return BlockById(model, std::to_string(k)).state_index(); };
+  for (int k : {0, 1, n / 2, n - 2}) {
+    std::vector<int> rows{state_of(k), state_of(k + 1)};
+    std::sort(rows.begin(), rows.end());
+    CHECK(p.rows_of_column[static_cast<std::size_t>(state_of(k))] == rows);
+  }
+  CHECK(p.rows_of_column[static_cast<std::size_t>(state_of(n - 1))] == std::vector<int>{state_of(n - 1)});
+  const long bound = 8L * (p.nonzeros() + model.num_signals());
+  CHECK(p.stored_entries() <= bound);
+  CHECK(p.construction_entries <= bound);
 }
