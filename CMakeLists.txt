@@ -20,7 +20,7 @@ find_package(SUNDIALS 6 REQUIRED)          # libsundials-dev: CVODE for stiff mo
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 set(SKIDFLOW_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
-  -Wno-restrict)  # GCC 12 reports std::string concatenation falsely (GCC bug 105329)
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)  # GCC 12 reports std::string concatenation falsely (GCC bug 105329)
 
 # libFuzzer targets (tests/fuzz, run by tools/fuzz.sh): off by default, they need clang. On,
 # the layers are built with libFuzzer's coverage instrumentation, which the tests linked

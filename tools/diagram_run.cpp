@@ -106,11 +106,14 @@ int main(int argc, char** argv) {
   app.add_flag("--allow-no-stop", allow_no_stop,
                "exit 0 when the run reaches its end time without meeting the case's stop condition");
   // Hardening (issue 23): limits on a run's wall-clock time and recording size.
-  double max_wall = 0.0, max_recorded_values = kMaxRecordedValues;
+  double max_wall = 0.0, max_recorded_values = kMaxRecordedValues, max_fixed_steps = kMaxFixedSteps;
   app.add_option("--max-wall", max_wall,
                  "stop the run with an error (and no output) after this many seconds of wall-clock time");
   app.add_option("--max-recorded-values", max_recorded_values,
                  "refuse a run whose recording would hold more values (rows times columns) than this")
+      ->capture_default_str();
+  app.add_option("--max-fixed-steps", max_fixed_steps,
+                 "refuse an rk4 run that would take more steps than this (unless --max-wall bounds it instead)")
       ->capture_default_str();
   // Issue 22: references for a newcomer, from the tables the loader itself uses.
   std::string blocks_type, list_what;
@@ -148,7 +151,12 @@ int main(int argc, char** argv) {
     if (!(max_recorded_values > 0.0))
       throw InputError({Problem{Location{"--max-recorded-values " + FormatNumber(max_recorded_values), "", "", ""},
                                 "expected a positive number"}});
+    if (!(max_fixed_steps > 0.0))
+      throw InputError({Problem{Location{"--max-fixed-steps " + FormatNumber(max_fixed_steps), "", "", ""},
+                                "expected a positive number"}});
     if (max_wall > 0.0) StartWallClockLimit(max_wall);
+    // A wall-clock limit bounds the work itself; a bound on the steps given as well still holds.
+    if (max_wall > 0.0 && app.count("--max-fixed-steps") == 0) max_fixed_steps = HUGE_VAL;
     Case c = LoadCase(case_path);
     std::vector<CommandLineOption> given;
     for (std::size_t i = 0; i < flags.size(); ++i)
@@ -160,7 +168,7 @@ int main(int argc, char** argv) {
     if (app.count("--list") > 0) return PrintCaseListing(c, model, list_what);
     std::string unchecked = UncheckedBlocksText(model);
     if (!unchecked.empty()) std::cout << unchecked;
-    auto [result, summary] = RunCase(model, c, max_recorded_values);
+    auto [result, summary] = RunCase(model, c, max_recorded_values, max_fixed_steps);
     Json given_options = {{"--allow-no-stop", allow_no_stop}, {"--check-tolerance", check_tolerance}};
     for (const CommandLineOption& o : given) given_options[FlagOf(*o.option)] = o.text;
     if (max_wall > 0.0) given_options["--max-wall"] = max_wall;

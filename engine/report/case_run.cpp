@@ -4,8 +4,10 @@
 
 namespace skidflow {
 
-CaseRun RunCase(const Model& model, const Case& the_case, double max_recorded_values) {
+CaseRun RunCase(const Model& model, const Case& the_case, double max_recorded_values, double max_fixed_steps) {
   Simulation simulation(model, the_case.run, the_case.record, the_case.metrics);
+  if (std::string problem = FixedStepWorkProblem(the_case.run, max_fixed_steps); !problem.empty())
+    throw InputError({Problem{Location{the_case.path, "/run", "", ""}, problem}});
   if (std::string problem = RecordingSizeProblem(the_case.run, the_case.record, simulation.recorded_columns(),
                                                  max_recorded_values);
       !problem.empty())

@@ -16,7 +16,9 @@ struct CaseRun {
 };
 
 // Throws InputError (bad settings, a recording of more than `max_recorded_values` values, at the
-// case's "record") or SimulationError. Safe to call from several threads at once on one model.
-CaseRun RunCase(const Model& model, const Case& the_case, double max_recorded_values = kMaxRecordedValues);
+// case's "record", a fixed-step run of more than `max_fixed_steps` steps, at its "run") or
+// SimulationError. Safe to call from several threads at once on one model.
+CaseRun RunCase(const Model& model, const Case& the_case, double max_recorded_values = kMaxRecordedValues,
+                double max_fixed_steps = kMaxFixedSteps);
 
 }  // namespace skidflow

@@ -26,4 +26,13 @@ std::string RecordingSizeProblem(const RunSettings& run, const RecordSettings& r
          " allowed: record fewer signals or at a longer interval, or allow more with --max-recorded-values";
 }
 
+std::string FixedStepWorkProblem(const RunSettings& run, double max_steps) {
+  if (run.solver != "rk4" || !(run.dt > 0.0)) return "";
+  const double steps = (run.t_end - run.t_start) / run.dt;
+  if (steps <= max_steps) return "";
+  return "rk4 would take about " + FormatNumber(steps, 3) + " steps (from t_start " + FormatNumber(run.t_start) +
+         " s to t_end " + FormatNumber(run.t_end) + " s at dt " + FormatNumber(run.dt) + " s), more than the " +
+         FormatNumber(max_steps, 3) + " allowed: take a longer dt or a shorter run, or allow more with --max-fixed-steps";
+}
+
 }  // namespace skidflow

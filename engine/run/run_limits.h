@@ -1,5 +1,6 @@
-// Limits on what one run may cost, checked before it starts: the size of its recording, and
-// the model size above which native evaluation is not worth its compilation.
+// Limits on what one run may cost, checked before it starts: the size of its recording, the
+// steps of a fixed-step run, and the model size above which native evaluation is not worth
+// its compilation.
 #pragma once
 
 #include <cstddef>
@@ -18,6 +19,15 @@ inline constexpr double kMaxRecordedValues = 2e7;
 // for: g++ -O2 took 321 s and 1.3 GB on a 100,000-block chain (issue 23); the F-111 system,
 // 139 blocks, compiles in 0.4 s.
 inline constexpr std::size_t kMaxNativeBlocks = 5000;
+
+// The most steps a fixed-step run (rk4) may take unless the user allows more: about 20 minutes
+// of the F-111 flywheel system interpreted (12 us a step here: 20,000 steps of rk4 at dt 1e-5
+// in 0.25 s). The repository's rk4 case, brake_line_c, takes 25,000.
+inline constexpr double kMaxFixedSteps = 1e8;
+
+// Why a fixed-step run would take more than `max_steps` steps, or "" (also for a solver whose
+// step is not fixed).
+std::string FixedStepWorkProblem(const RunSettings& run, double max_steps);
 
 // The rows a run records at most: one per interval, or, recording every step, one per step
 // where the step is fixed (rk4's dt) or bounded (max_step); -1 if there is no bound to tell.

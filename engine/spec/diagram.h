@@ -63,9 +63,9 @@ struct Diagram {
   const ParameterDecl* FindParameter(const std::string& name) const;
 };
 
-// The most blocks a linked model may have, and so one diagram (the repository's largest
-// model, the F-111 system, has 139): the Jacobian pattern holds signals x states and
-// states x states bits, 150 MB at 20,000 blocks that all have a state.
+// The most blocks a linked model may have, and so one diagram (the F-111 system has 139). Set
+// for the Jacobian pattern's dense bits, 150 MB at 20,000 states; it is sparse now, so a larger
+// bound waits only on the linker and interpreter measured at that size (issue 23).
 inline constexpr std::size_t kMaxModelBlocks = 20000;
 
 // The keys every block may have, whatever its type.

@@ -83,6 +83,21 @@ TEST_CASE("diagram_run --max-wall stops a run that takes too long", "[cli][bad-i
   CHECK_THAT(bad.err, Contains("--max-wall -1: expected a positive number of seconds"));
 }
 
+TEST_CASE("diagram_run refuses an rk4 run of more steps than the bound, unless allowed", "[cli][bad-input][hostile]") {
+  // It hung before (issue 23). The example's 0.05 s at dt 1e-12: 5e10 steps, past the 1e8 bound.
+  CommandResult r = RunCommand(kRun + " " + kExample + " --solver rk4 --dt 1e-12");
+  CHECK(r.status == 1);
+  CHECK_THAT(r.err, Contains(kExample + ": /run: rk4 would take about 5e+10 steps (from t_start 0 s to t_end 0.05 s "
+                             "at dt 1e-12 s), more than the 1e+08 allowed"));
+  // At dt 1e-4, 500 steps: refused under a bound of 499, run under one of 501.
+  CHECK_THAT(RunCommand(kRun + " " + kExample + " --solver rk4 --dt 1e-4 --max-fixed-steps 499").err,
+             Contains("rk4 would take about 500 steps"));
+  CHECK(RunCommand(kRun + " " + kExample + " --solver rk4 --dt 1e-4 --max-fixed-steps 501").status == 0);
+  CommandResult bad = RunCommand(kRun + " " + kExample + " --max-fixed-steps 0");
+  CHECK(bad.status == 1);
+  CHECK_THAT(bad.err, Contains("--max-fixed-steps 0: expected a positive number"));
+}
+
 TEST_CASE("diagram_run refuses a recording larger than the bound, unless allowed", "[cli][bad-input][hostile]") {
   // The example records 4 signals and the time every 0.0005 s for 0.05 s: 101 rows of 5.
   CommandResult r = RunCommand(kRun + " " + kExample + " --max-recorded-values 500");
