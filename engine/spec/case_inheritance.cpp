@@ -10,11 +10,17 @@ namespace skidflow {
 namespace {
 
 // A JSON value whose every part remembers where it was read, while files are merged.
+struct KeyedNode;
 struct Node {
   Json value;  // a scalar, or an empty object or array standing for the container's kind
-  std::vector<std::pair<std::string, Node>> members;
+  std::vector<KeyedNode> members;  // not std::pair<std::string, Node>: clang 14 rejects that inside Node
   std::vector<Node> items;
   Location origin;
+};
+struct KeyedNode {
+  KeyedNode(std::string k, Node n) : first(std::move(k)), second(std::move(n)) {}
+  std::string first;
+  Node second;
 };
 
 Node FromJson(const Json& json, const std::string& file, const std::string& pointer) {

@@ -21,10 +21,12 @@ using namespace skidflow;
 
 namespace {
 
-// A short run, interpreted: the fuzzer looks for crashes, not for long simulations.
+// A short run, interpreted: the fuzzer looks for crashes, not for long simulations, and a
+// native build would spend seconds in the compiler per input. 1 ms still takes every block
+// through trim, the first steps and the metrics; the run's length adds nothing a crash needs.
 void RunBriefly(Case& c) {
   c.run.evaluation = "interpreted";
-  c.run.t_end = std::min(c.run.t_end, c.run.t_start + 0.01);
+  c.run.t_end = std::min(c.run.t_end, c.run.t_start + 0.001);
   if (c.run.solver == "rk4") c.run.dt = std::max(c.run.dt, 1e-4);
   c.run.max_step = 0.0;
   Model model = Link(c);
@@ -45,7 +47,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       static const std::string diagram_path = "/tmp/skidflow-fuzz-" + std::to_string(getpid()) + ".json";
       std::ofstream(diagram_path, std::ios::binary | std::ios::trunc) << text;
       Case c = SingleDiagramCase(diagram_path);
-      c.run.t_end = 0.01;
+      c.run.t_end = 0.001;
       RunBriefly(c);
     } else {
       Case c = ParseCase(json, case_path);
