@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <string>
 
@@ -16,6 +17,7 @@
 #include "engine/run/simulation.h"
 #include "engine/spec/case.h"
 #include "engine/spec/diagram.h"
+#include "engine/spec/loader.h"
 
 using namespace skidflow;
 
@@ -35,24 +37,33 @@ void RunBriefly(Case& c) {
   (void)simulation.Run();
 }
 
+// The loader reads a case from its file, and its modules, metrics and base case relative to
+// it: the input is written at ROOT/cases/f111/input.json, where ROOT/diagrams and
+// ROOT/cases/diagrams link to the repository's diagrams (the seeds' "../../diagrams/..." and
+// "../diagrams/..."), ROOT/cases/metrics to its metrics and ROOT/cases/f111/base.json to the
+// flywheel system's base (what "extends": "base.json" names).
+std::string InputPath() {
+  namespace fs = std::filesystem;
+  const fs::path source = SKIDFLOW_SOURCE_DIR, root = "/tmp/skidflow-fuzz-" + std::to_string(getpid());
+  std::error_code ec;
+  fs::create_directories(root / "cases" / "f111", ec);
+  fs::create_directory_symlink(source / "diagrams", root / "diagrams", ec);
+  fs::create_directory_symlink(source / "diagrams", root / "cases" / "diagrams", ec);
+  fs::create_directory_symlink(source / "cases" / "metrics", root / "cases" / "metrics", ec);
+  fs::create_symlink(source / "cases" / "f111" / "base.json", root / "cases" / "f111" / "base.json", ec);
+  return (root / "cases" / "f111" / "input.json").string();
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const std::string text(reinterpret_cast<const char*>(data), size);
-  const std::string case_path = std::string(SKIDFLOW_SOURCE_DIR) + "/cases/fuzz_input.json";
+  static const std::string path = InputPath();
+  std::ofstream(path, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data),
+                                                                 static_cast<std::streamsize>(size));
   try {
-    Json json = ParseJsonText(text, case_path);
-    if (IsDiagramJson(json)) {
-      // The linker reads a diagram from its file.
-      static const std::string diagram_path = "/tmp/skidflow-fuzz-" + std::to_string(getpid()) + ".json";
-      std::ofstream(diagram_path, std::ios::binary | std::ios::trunc) << text;
-      Case c = SingleDiagramCase(diagram_path);
-      c.run.t_end = 0.001;
-      RunBriefly(c);
-    } else {
-      Case c = ParseCase(json, case_path);
-      RunBriefly(c);
-    }
+    Json json = ParseJsonText(std::string(reinterpret_cast<const char*>(data), size), path);
+    Case c = IsDiagramJson(json) ? SingleDiagramCase(path) : LoadCase(path);
+    RunBriefly(c);
   } catch (const InputError&) {
   } catch (const SimulationError&) {
   }
