@@ -65,7 +65,7 @@ target_compile_options(diagram_study PRIVATE ${SKIDFLOW_WARNINGS})
 # The same over MPI ranks (libopenmpi-dev, openmpi-bin), where MPI is found.
 find_package(MPI COMPONENTS CXX QUIET)  # the C API, from C++
 if(MPI_CXX_FOUND)
-  add_executable(diagram_study_mpi tools/diagram_study.cpp)
+  add_executable(diagram_study_mpi tools/diagram_study.cpp tools/study_mpi.cpp)
   target_link_libraries(diagram_study_mpi PRIVATE skidflow_engine CLI11::CLI11 MPI::MPI_CXX)
   target_compile_definitions(diagram_study_mpi PRIVATE SKIDFLOW_MPI OMPI_SKIP_MPICXX)
   target_compile_options(diagram_study_mpi PRIVATE ${SKIDFLOW_WARNINGS})

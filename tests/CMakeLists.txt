@@ -71,6 +71,7 @@ add_executable(skidflow_tests
   tools/twin_test.cpp
   study/sampling_test.cpp
   study/study_spec_test.cpp
+  study/study_inputs_test.cpp
   study/diagram_study_test.cpp
 )
 target_link_libraries(skidflow_tests PRIVATE skidflow_test_main skidflow_twin)
@@ -93,3 +94,8 @@ add_test(NAME "the README's first-diagram walk-through runs as written and gives
          COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/readme_walkthrough.py ${PROJECT_SOURCE_DIR}/README.md ${CMAKE_BINARY_DIR})
 set_tests_properties("the README's first-diagram walk-through runs as written and gives its stated output"
                      PROPERTIES ENVIRONMENT "SKIDFLOW_CACHE_DIR=${CMAKE_BINARY_DIR}/native_cache" TIMEOUT 300)
+
+# tools/plot_study.py: one colour per line value across the panels, one legend, PNG and SVG.
+add_test(NAME "python: tools/plot_study.py colours and legend"
+         COMMAND Python3::Interpreter -B -m unittest -v plot_study_test
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/tools)

@@ -9,11 +9,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <mutex>
 #include <set>
 #include <thread>
 
 #ifdef SKIDFLOW_MPI
 #include <mpi.h>
+
+#include "tools/study_mpi.h"
 #endif
 
 #include "engine/core/error.h"
@@ -48,23 +51,25 @@ std::pair<int, int> ParseShard(const std::string& text) {
   return {i, n};
 }
 
+// Runs done of the total, rate, ETA and failures on stderr, at most every 2 s (and at the end).
+// Rows come from the workers and, under MPI, from rank 0's dealer thread: one at a time.
 struct Progress {
   std::size_t total = 0, done = 0, failed = 0;
   bool quiet = false;
-  std::string prefix;
+  std::mutex mutex;
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now(), last = start;
 
-  void Step(const StudyRow& row, bool force = false) {
-    ++done;
-    if (row.status == "failed") ++failed;
+  void Add(std::size_t rows, std::size_t failures) {
+    std::lock_guard<std::mutex> lock(mutex);
+    done += rows;
+    failed += failures;
     const auto now = std::chrono::steady_clock::now();
-    if (quiet || (!force && done < total && now - last < std::chrono::seconds(2))) return;
+    if (quiet || (done < total && now - last < std::chrono::seconds(2))) return;
     last = now;
     const double elapsed = std::chrono::duration<double>(now - start).count();
     const double rate = elapsed > 0 ? static_cast<double>(done) / elapsed : 0.0;
-    const double eta = rate > 0 ? static_cast<double>(total - done) / rate : 0.0;
-    std::fprintf(stderr, "%sstudy: %zu/%zu runs, %.3g runs/s, ETA %.0f s, %zu failed\n", prefix.c_str(), done,
-                 total, rate, eta, failed);
+    const double eta = rate > 0 && total > done ? static_cast<double>(total - done) / rate : 0.0;
+    std::fprintf(stderr, "study: %zu/%zu runs, %.3g runs/s, ETA %.0f s, %zu failed\n", done, total, rate, eta, failed);
   }
 };
 
@@ -110,9 +115,18 @@ int Merge(const std::vector<std::string>& dirs, const std::string& out, bool qui
 int main(int argc, char** argv) {
   int rank = 0, ranks = 1;
 #ifdef SKIDFLOW_MPI
-  MPI_Init(&argc, &argv);
+  // The ranks' worker threads call MPI one at a time (tools/study_mpi.h).
+  int threading = 0;
+  MPI_Init_thread(&argc, &argv, MPI_THREAD_SERIALIZED, &threading);
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  if (threading < MPI_THREAD_SERIALIZED) {
+    if (rank == 0)
+      std::fprintf(stderr, "diagram_study_mpi: this MPI gives thread level %d, below MPI_THREAD_SERIALIZED (%d), "
+                           "which dealing runs to threads needs\n", threading, MPI_THREAD_SERIALIZED);
+    MPI_Finalize();
+    return 1;
+  }
 #endif
   CLI::App app{
       "Runs a study (studies/*.json): its case over a grid of factors (full factorial or one at a time) "
@@ -165,31 +179,35 @@ int main(int argc, char** argv) {
       }
       const std::string shard_name = shard.second > 1 ? std::to_string(shard.first) + "/" + std::to_string(shard.second) : "";
       Study study(LoadStudy(study_path));
+      if (!quiet && rank == 0)
+        for (const std::string& note : study.notes()) std::fprintf(stderr, "note: %s\n", note.c_str());
       fs::create_directories(out);
       const Json header = StudyTableHeader(study, shard_name);
       const std::string journal_name =
           ranks > 1 ? "journal-" + std::to_string(shard.first) + "-of-" + std::to_string(shard.second) + ".jsonl"
                     : "journal.jsonl";
       StudyJournal journal((fs::path(out) / journal_name).string(), header, resume);
-      std::vector<std::size_t> mine;
       std::set<std::size_t> done;
       for (const Json& row : journal.rows()) done.insert(row.at("run").get<std::size_t>());
-      for (const RunPoint& p : study.points())
-        if (static_cast<int>(p.index % shard.second) == shard.first - 1) mine.push_back(p.index);
+      // Without MPI this process runs its shard's runs (all for one shard); under mpirun rank 0
+      // deals every run not done to the ranks as they ask (tools/study_mpi.h).
+      std::size_t expected = 0;  // the rows of a complete table
       std::vector<std::size_t> todo;
-      for (std::size_t i : mine)
-        if (!done.count(i) && (max_runs < 0 || static_cast<long>(todo.size()) < max_runs)) todo.push_back(i);
+      for (const RunPoint& p : study.points()) {
+        if (ranks == 1 && static_cast<int>(p.index % shard.second) != shard.first - 1) continue;
+        ++expected;
+        if (!done.count(p.index) && (max_runs < 0 || static_cast<long>(todo.size()) < max_runs)) todo.push_back(p.index);
+      }
       StudyTable table{header, journal.rows()};
       Progress progress;
       progress.total = todo.size();
       progress.quiet = quiet;
-      if (ranks > 1) progress.prefix = "rank " + std::to_string(rank) + ": ";
-      if (!quiet && !done.empty())
-        std::fprintf(stderr, "%sstudy: resuming with %zu of %zu runs done\n", progress.prefix.c_str(), done.size(), mine.size());
+      if (!quiet && !done.empty() && ranks == 1)
+        std::fprintf(stderr, "study: resuming with %zu of %zu runs done\n", done.size(), expected);
       std::signal(SIGINT, OnInterrupt);
       std::signal(SIGTERM, OnInterrupt);
       std::string write_error;
-      study.RunAll(todo, jobs, [&](const StudyRow& row) {
+      auto record = [&](const StudyRow& row) {
         const Json json = StudyRowJson(study, row);
         try {
           journal.Append(json);
@@ -198,8 +216,24 @@ int main(int argc, char** argv) {
           g_stop = true;
         }
         table.rows.push_back(json);
-        progress.Step(row);
-      }, g_stop);
+        progress.Add(1, row.status == "failed");
+      };
+#ifdef SKIDFLOW_MPI
+      if (ranks > 1) {
+        MpiRunDealer dealer(study.points().size(), done, max_runs, g_stop,
+                            [&](std::size_t n, std::size_t failed) { progress.Add(n, failed); });
+        progress.total = dealer.dealt_total();  // every rank's runs: rank 0 shows the study's progress
+        progress.quiet = quiet || rank != 0;
+        if (!progress.quiet && dealer.dealt_total() < study.points().size())
+          std::fprintf(stderr, "study: resuming with %zu of %zu runs left\n", dealer.dealt_total(), study.points().size());
+        study.RunAll([&] { return dealer.Next(); }, jobs, [&](const StudyRow& row) {
+          record(row);
+          dealer.Finished(row.status == "failed");
+        }, g_stop);
+        dealer.Close();
+      } else
+#endif
+        study.RunAll(todo, jobs, record, g_stop);
       if (!write_error.empty()) throw std::runtime_error(write_error);
       SortRows(table, journal_name);
 #ifdef SKIDFLOW_MPI
@@ -221,16 +255,17 @@ int main(int argc, char** argv) {
           for (int r = 0; r < ranks; ++r)
             for (const Json& row : Json::parse(all.substr(offsets[r], lengths[r]))) table.rows.push_back(row);
           SortRows(table, "the ranks' rows");
-          mine.resize(study.points().size());
         }
       }
 #endif
-      if (rank == 0) WriteOutputs(out, table, mine.size(), quiet);
+      if (ranks > 1) expected = study.points().size();
+      if (rank == 0) WriteOutputs(out, table, expected, quiet);
       if (g_stop) {
-        std::fprintf(stderr, "study: interrupted after %zu of %zu runs; --resume continues it\n", table.rows.size(), mine.size());
+        if (rank == 0)
+          std::fprintf(stderr, "study: interrupted after %zu of %zu runs; --resume continues it\n", table.rows.size(), expected);
         status = 130;
-      } else if (table.rows.size() < mine.size() && rank == 0 && !quiet) {
-        std::fprintf(stderr, "study: %zu of %zu runs done (--max-runs); --resume continues it\n", table.rows.size(), mine.size());
+      } else if (table.rows.size() < expected && rank == 0 && !quiet) {
+        std::fprintf(stderr, "study: %zu of %zu runs done (--max-runs); --resume continues it\n", table.rows.size(), expected);
       }
     }
   } catch (const std::exception& e) {

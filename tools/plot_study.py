@@ -2,7 +2,8 @@
 """Plots a study's table (diagram_study's table.csv) as PNG and SVG.
 
 A sweep: a metric against a factor, one line per value of a second factor, one panel per value
-of a third (e.g. one line per surface, one panel per controller):
+of a third (e.g. one line per surface, one panel per controller); a value of the line factor has
+one colour in every panel, and the legend is drawn once, beside the panels:
 
   /usr/bin/python3 tools/plot_study.py TABLE.csv OUT --x airplane.VF0 --y DIST [--line runway.SURFACE] [--panel case]
 
@@ -24,6 +25,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.lines import Line2D  # noqa: E402
 
 
 def read_table(path):
@@ -53,30 +55,39 @@ def short(value):
     return pathlib.Path(value).stem if value.endswith(".json") else value
 
 
+def line_colours(values):
+    """One colour per value of the line factor, the same in every panel (tab10, tab20 past ten)."""
+    cmap = plt.get_cmap("tab10" if len(values) <= 10 else "tab20")
+    return {v: cmap(i % cmap.N) for i, v in enumerate(values)}
+
+
 def sweep(args, names, units, rows):
     x, y = column(names, args.x), column(names, args.y)
     line = column(names, args.line) if args.line else None
     panel = column(names, args.panel) if args.panel else None
     panels = sorted({r[panel] for r in rows}, key=str) if panel else [None]
+    # The line factor's values over the whole table, in the table's order: a value keeps its
+    # colour from panel to panel, and the legend is drawn once, for the figure.
+    lines = list(dict.fromkeys(r[line] for r in rows)) if line else [None]
+    colours = line_colours(lines)
     fig, axes = plt.subplots(1, len(panels), figsize=(5 * len(panels), 4), sharey=True, squeeze=False)
     missing = 0
     for ax, p in zip(axes[0], panels):
         chosen = [r for r in rows if p is None or r[panel] == p]
-        lines = list(dict.fromkeys(r[line] for r in chosen)) if line else [None]
         for value in lines:
             points = sorted((number(r[x]), number(r[y])) for r in chosen if line is None or r[line] == value)
             missing += sum(1 for _, v in points if math.isnan(v))
             points = [(a, b) for a, b in points if not math.isnan(b)]
             if points:
-                ax.plot([a for a, _ in points], [b for _, b in points], marker="o",
-                        label=short(value) if value is not None else None)
+                ax.plot([a for a, _ in points], [b for _, b in points], marker="o", color=colours[value], gid=value)
         ax.set_xlabel(label(x, units))
         ax.set_title(short(p) if p is not None else "")
         ax.grid(True, alpha=0.3)
-        if line:
-            ax.legend(title=line, fontsize="small")
     axes[0][0].set_ylabel(label(y, units))
     fig.suptitle(f"{args.title or y}" + (f" ({missing} runs without a value left out)" if missing else ""))
+    if line:
+        handles = [Line2D([], [], color=colours[v], marker="o", label=short(v)) for v in lines]
+        fig.legend(handles=handles, title=line, loc="center left", bbox_to_anchor=(1.0, 0.5), fontsize="small")
     return fig
 
 
@@ -116,7 +127,7 @@ def main():
     fig = histograms(args, names, units, rows) if args.histogram else sweep(args, names, units, rows)
     fig.tight_layout()
     for suffix in (".png", ".svg"):
-        fig.savefig(args.out + suffix, dpi=110)
+        fig.savefig(args.out + suffix, dpi=110, bbox_inches="tight")  # the legend outside the panels
     print(f"wrote {args.out}.png and {args.out}.svg")
 
 

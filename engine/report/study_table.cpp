@@ -2,7 +2,9 @@
 
 #include <algorithm>
 
+#include "engine/core/fingerprint.h"
 #include "engine/core/units.h"
+#include "engine/core/version.h"
 #include "engine/study/statistics.h"
 
 namespace skidflow {
@@ -41,7 +43,12 @@ Json StudyTableHeader(const Study& study, const std::string& shard) {
   for (const Factor& f : s.factors) factors.push_back({{"name", f.name}, {"unit", f.unit}});
   for (const MetricColumn& m : study.metrics()) metrics.push_back({{"id", m.id}, {"name", m.name}, {"unit", m.unit}});
   const std::string objective = !s.objective.empty() ? s.objective : study.metrics().empty() ? "" : study.metrics()[0].id;
-  return {{"study", s.name}, {"title", s.title}, {"file", s.path}, {"hash", s.hash}, {"design", s.design},
+  // One hash of every input (the study file's and each case's files'), and each file's.
+  const std::map<std::string, std::string> files = study.FileHashes();
+  std::string all;
+  for (const auto& [path, hash] : files) all += path + " " + hash + "\n";
+  return {{"study", s.name}, {"title", s.title}, {"file", s.path}, {"hash", Fingerprint(all)}, {"file_hashes", files},
+          {"design", s.design},
           {"runs", study.points().size()}, {"factors", factors}, {"metrics", metrics},
           {"objective", {{"metric", objective}, {"better", s.higher_is_better ? "higher" : "lower"}}},
           {"shard", shard}};
@@ -108,6 +115,8 @@ Json StudySummaryJson(const StudyTable& table) {
   }
   Json summary = {{"study", table.header.at("study")}, {"runs", table.rows.size()}, {"by_status", by_status},
                   {"failures", failures}, {"metrics", metrics}};
+  summary["inputs"] = {{"program", std::string("skidflow ") + ProgramVersion()}, {"file", table.header.value("file", "")},
+                       {"hash", table.header.at("hash")}, {"file_hashes", table.header.value("file_hashes", Json::object())}};
   const std::string objective = table.header.at("objective").at("metric");
   const bool higher = table.header.at("objective").at("better") == "higher";
   const Json* best = nullptr;

@@ -1,5 +1,5 @@
 // A study's results as one table, a row per run (engine/study/study.h), in JSON and CSV, and
-// its summary. The table's header names the study (its file's hash), the columns and their
+// its summary. The table's header names the study (the hash of its inputs), the columns and their
 // units, so that tables of shards (or of MPI ranks) are merged, and a study resumed, from the
 // tables alone.
 //
@@ -17,7 +17,9 @@
 namespace skidflow {
 
 struct StudyTable {
-  Json header;             // study, title, file, hash, design, runs, factors, metrics, objective, shard
+  // study, title, file, hash (of every input file), file_hashes (each file's), design, runs,
+  // factors, metrics, objective, shard
+  Json header;
   std::vector<Json> rows;  // in run order
 };
 
@@ -32,7 +34,7 @@ Json StudyTableJson(const StudyTable& table, std::size_t expected_rows);
 std::string StudyTableCsv(const StudyTable& table);
 // Per metric over the runs that have it: count, mean, std, min, p5, p50, p95, max (engine/
 // study/statistics.h); the runs by status and the failures' messages; the best and the worst
-// run by the objective.
+// run by the objective; its inputs (the program's version, the header's hashes).
 Json StudySummaryJson(const StudyTable& table);
 std::string StudySummaryText(const Json& summary);
 

@@ -2,8 +2,6 @@
 
 #include <algorithm>
 
-#include "engine/core/file_access.h"
-#include "engine/core/fingerprint.h"
 #include "engine/core/version.h"
 
 namespace skidflow {
@@ -93,12 +91,8 @@ Json RunSummaryJson(const Model& model, const Case& the_case, const RunResult& r
 
 Json RunInputsJson(const Case& the_case, const std::string& case_path, const std::vector<std::string>& sets,
                    const Json& options) {
-  Json files = Json::object();
-  files[the_case.path] = Fingerprint(ReadInputFile(the_case.path));
-  for (const ModuleInstance& m : the_case.modules)
-    if (!files.contains(m.diagram_path)) files[m.diagram_path] = Fingerprint(ReadInputFile(m.diagram_path));
   return {{"program", std::string("skidflow ") + ProgramVersion()}, {"case_file", case_path},
-          {"file_hashes", files}, {"set", sets}, {"options", options}};
+          {"file_hashes", Json(the_case.file_hashes)}, {"set", sets}, {"options", options}};
 }
 
 std::string RunSummaryText(const Json& s) {

@@ -14,8 +14,8 @@ namespace skidflow {
 Json RunSummaryJson(const Model& model, const Case& the_case, const RunResult& result);
 std::string RunSummaryText(const Json& summary);
 // What produced a run, for its summary's "inputs": the program version, the case file, the
-// hash of each file read for it (engine/core/fingerprint.h: the case, its instances'
-// diagrams), every --set as given, and the command line's options (flag -> value).
+// hash of each file read for it (Case::file_hashes: the case, the cases it extends, its
+// metrics file, every diagram and composite), every --set as given, and the command line's options (flag -> value).
 Json RunInputsJson(const Case& the_case, const std::string& case_path, const std::vector<std::string>& sets,
                    const Json& options);
 // Blocks marked "unchecked", one line each with the reason; "" if none.

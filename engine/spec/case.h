@@ -18,6 +18,7 @@
 // case is loaded (engine/spec/loader.h), so a Case holds flat instances, each with its diagram.
 #pragma once
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -99,6 +100,10 @@ struct Case {
   RunSettings run;
   RecordSettings record;
   std::vector<MetricSpec> metrics;
+  // Every file read to make the case (the case, the cases it extends, its metrics file, each
+  // diagram and composite) -> the fingerprint of its text as read (engine/core/fingerprint.h),
+  // for a run's or a study's record of its inputs. Filled by the loader.
+  std::map<std::string, std::string> file_hashes;
 };
 
 // True for a parameter value: a number, or {"value": number, "unit": "..."}.

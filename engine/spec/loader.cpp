@@ -5,6 +5,8 @@
 #include <map>
 #include <optional>
 
+#include "engine/core/file_access.h"
+#include "engine/core/fingerprint.h"
 #include "engine/spec/case_inheritance.h"
 #include "engine/spec/composite.h"
 
@@ -33,7 +35,9 @@ class Loader {
     if (it == files_.end()) {
       File file;
       try {
-        file.json = LoadJsonFile(path);
+        const std::string text = ReadInputFile(path);  // LoadJsonFile, keeping the text's hash
+        file.hash = Fingerprint(text);
+        file.json = ParseJsonText(text, path);
       } catch (const InputError& e) {
         file.problems = e.problems();
       }
@@ -75,9 +79,18 @@ class Loader {
     chain_.pop_back();
   }
 
+  // Every file read so far -> its text's fingerprint.
+  std::map<std::string, std::string> Hashes() const {
+    std::map<std::string, std::string> hashes;
+    for (const auto& [path, file] : files_)
+      if (file.json) hashes[path] = file.hash;
+    return hashes;
+  }
+
  private:
   struct File {
     std::optional<Json> json;
+    std::string hash;
     std::vector<Problem> problems;
     bool reported = false;
   };
@@ -243,6 +256,7 @@ Case LoadCase(const std::string& path) {
     loader.AddInstance(std::move(m), source.Relocate(Location{path, pointer, "", ""}), c.aliases, c.modules);
   }
   d.ThrowIfAny();
+  c.file_hashes = loader.Hashes();
   return c;
 }
 
@@ -258,6 +272,7 @@ Case SingleDiagramCase(const std::string& diagram_path) {
   m.where = Location{diagram_path, "", "", ""};
   loader.AddInstance(m, m.where, c.aliases, c.modules);
   d.ThrowIfAny();
+  c.file_hashes = loader.Hashes();
   return c;
 }
 

@@ -50,7 +50,10 @@ std::vector<RunOption> MakeTable() {
   return t;
 }
 
-Location FlagLocation(const CommandLineOption& g) { return Location{FlagOf(*g.option) + " " + g.text, "", "", ""}; }
+Location FlagLocation(const CommandLineOption& g) {
+  if (!g.where.file.empty()) return g.where;
+  return Location{FlagOf(*g.option) + " " + g.text, "", "", ""};
+}
 
 bool IsNumber(const RunOption& o) { return o.check != OptionCheck::kName; }
 

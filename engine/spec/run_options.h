@@ -72,10 +72,12 @@ void ReadRunOptions(ObjectReader& reader, const std::string& object, RunSettings
 // at its absent default, dt 0, passes), then the options together. Throws InputError.
 void CheckRunSettings(const RunSettings& run, const RecordSettings& record);
 
-// A run option typed on the command line: its flag's option and the text after it.
+// A run option typed on the command line: its flag's option and the text after it; `where` it
+// was given if not on the command line (a study file's pointer; empty: the flag and its text).
 struct CommandLineOption {
   const RunOption* option;
   std::string text;
+  Location where = {};
 };
 
 // Overrides a case's run and record settings with command-line values, each parsed and checked

@@ -5,10 +5,12 @@
 #include <set>
 #include <thread>
 
+#include "engine/core/units.h"
 #include "engine/model/linker.h"
 #include "engine/run/native_evaluation.h"
 #include "engine/run/simulation.h"
 #include "engine/spec/loader.h"
+#include "engine/spec/run_options.h"
 
 namespace skidflow {
 
@@ -43,6 +45,37 @@ std::pair<int, int> FindTable(const Case& c, const std::string& target) {
   for (std::size_t b = 0; b < blocks.size(); ++b)
     if (blocks[b].id == id) return {module, static_cast<int>(b)};
   return {module, -1};
+}
+
+// A run option's value as its flag's text: a name, or a number in the option's unit (t_end
+// "2.5 min" is "150"). Nothing, and `problem` said, for a unit the option is not in.
+std::optional<std::string> OptionText(const RunOption& o, const FactorValue& v, std::string& problem) {
+  if (v.is_name()) return v.name;
+  if (v.unit.empty()) return Json(v.number).dump();  // the shortest text of the same double
+  if (o.unit == "s") {
+    const Unit u = ParseUnit(v.unit), s = ParseUnit("s");
+    if (u.dimension == s.dimension) return Json(s.FromInternal(u.ToInternal(v.number))).dump();
+  }
+  problem = "'" + v.Text() + "': " + o.object + "." + o.name + " is " +
+            (o.unit == "s" ? "a time (in s, or \"VALUE UNIT\" of a time)" : "a plain number (" + o.unit + ")");
+  return std::nullopt;
+}
+
+// The run options a point sets, as the flags that would set them, each at its factor; with
+// `refused`, a value in a unit its option is not in is counted there and left out, else it throws.
+std::vector<CommandLineOption> RunOptionsOf(const StudySpec& spec, const RunPoint& point, int* refused = nullptr) {
+  std::vector<CommandLineOption> given;
+  for (std::size_t j = 0; j < spec.factors.size(); ++j) {
+    const Factor& f = spec.factors[j];
+    if (!f.is_run_option() || !point.values[j]) continue;
+    const RunOption& o = RunOptionNamed(f.run_option);
+    std::string problem;
+    const std::optional<std::string> text = OptionText(o, *point.values[j], problem);
+    if (!text && refused == nullptr) throw std::logic_error(problem);  // Check refused it before any run
+    if (!text) ++*refused;
+    else given.push_back(CommandLineOption{&o, *text, f.where});
+  }
+  return given;
 }
 
 // The values a parameter factor is checked at before anything runs.
@@ -103,6 +136,13 @@ void Study::Check() {
           add(Problem{at, "'" + f.tables[t] + "' is a " + type + " block, not a lookup table"});
       }
       if (f.is_scale()) continue;
+      if (f.is_run_option()) {
+        for (const FactorValue& v : f.values) {
+          std::string problem;
+          if (!OptionText(RunOptionNamed(f.run_option), v, problem)) add(Problem{f.where, problem});
+        }
+        continue;
+      }
       for (const FactorValue& v : CheckedValues(f)) {
         LinkOptions options;
         AddOverrides(f, v, options.overrides);
@@ -114,6 +154,7 @@ void Study::Check() {
       }
     }
   }
+  CheckRunOptions(d);
   d.ThrowIfAny();
   // The native library once per case, before the runs share it.
   for (const auto& p : cases_) {
@@ -127,6 +168,36 @@ void Study::Check() {
   d.ThrowIfAny();
 }
 
+// Each case with every set of run options its points give, applied as the flags are.
+void Study::CheckRunOptions(Diagnostics& d) {
+  std::set<std::string> said;
+  for (std::size_t k = 0; k < cases_.size(); ++k) {
+    std::set<std::vector<std::string>> checked;
+    for (const RunPoint& point : points_) {
+      if (&CaseOf(point) != cases_[k].get()) continue;
+      int refused = 0;  // in a unit its option is not in: said by Check, the others checked here
+      const std::vector<CommandLineOption> given = RunOptionsOf(spec_, point, &refused);
+      std::vector<std::string> texts;
+      for (const CommandLineOption& g : given) texts.push_back(g.option->name + "=" + g.text);
+      if (given.empty() || !checked.insert(texts).second) continue;
+      Case c = cases_[k]->c;
+      try {
+        for (const std::string& note : ApplyCommandLineOptions(given, c))
+          if (said.insert(c.path + note).second) notes_.push_back(c.path + ": " + note);
+      } catch (const InputError& e) {
+        for (const Problem& p : e.problems())
+          if (said.insert(p.Describe() + c.path).second) d.Add(p.where, p.message + " (case " + c.path + ")");
+      }
+    }
+  }
+}
+
+std::map<std::string, std::string> Study::FileHashes() const {
+  std::map<std::string, std::string> files{{spec_.path, spec_.hash}};
+  for (const auto& p : cases_) files.insert(p->c.file_hashes.begin(), p->c.file_hashes.end());
+  return files;
+}
+
 const Study::Prepared& Study::CaseOf(const RunPoint& point) const {
   const FactorValue& v = *point.values.at(0);
   for (std::size_t k = 0; k < cases_.size(); ++k)
@@ -136,9 +207,11 @@ const Study::Prepared& Study::CaseOf(const RunPoint& point) const {
 
 Case Study::RunCase(const RunPoint& point, std::vector<ValueOverride>& overrides) const {
   Case c = CaseOf(point).c;
+  ApplyCommandLineOptions(RunOptionsOf(spec_, point), c);  // its notes are the check's
   for (std::size_t j = 1; j < spec_.factors.size(); ++j) {
     if (!point.values[j]) continue;
     const Factor& f = spec_.factors[j];
+    if (f.is_run_option()) continue;
     if (!f.is_scale()) {
       AddOverrides(f, *point.values[j], overrides);
       continue;
@@ -189,13 +262,25 @@ StudyRow Study::Run(const RunPoint& point) const {
 
 void Study::RunAll(const std::vector<std::size_t>& which, int jobs, const std::function<void(const StudyRow&)>& done,
                    const std::atomic<bool>& stop) const {
-  std::atomic<std::size_t> next{0};
-  std::mutex report;
+  std::size_t next = 0;  // RunAll's callers take it one thread at a time
+  RunAll([&]() -> std::optional<std::size_t> {
+    if (next >= which.size()) return std::nullopt;
+    return which[next++];
+  }, jobs, done, stop);
+}
+
+void Study::RunAll(const std::function<std::optional<std::size_t>()>& next, int jobs,
+                   const std::function<void(const StudyRow&)>& done, const std::atomic<bool>& stop) const {
+  std::mutex taking, report;
   auto work = [&] {
     while (!stop.load()) {
-      const std::size_t i = next.fetch_add(1);
-      if (i >= which.size()) return;
-      StudyRow row = Run(points_.at(which[i]));
+      std::optional<std::size_t> i;
+      {
+        std::lock_guard<std::mutex> lock(taking);
+        i = next();
+      }
+      if (!i) return;
+      StudyRow row = Run(points_.at(*i));
       std::lock_guard<std::mutex> lock(report);
       done(row);
     }

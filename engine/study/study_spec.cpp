@@ -8,6 +8,7 @@
 #include "engine/core/file_access.h"
 #include "engine/core/fingerprint.h"
 #include "engine/core/units.h"
+#include "engine/spec/run_options.h"
 #include "engine/study/sampling.h"
 
 namespace skidflow {
@@ -159,11 +160,27 @@ void ReadRange(ObjectReader& r, Factor& f, Diagnostics& d) {
   }
 }
 
+// The run option a factor's name gives ("run.t_end": t_end), "" for a parameter's name; a name
+// under "run." or "record." that is no option of that object is a problem.
+std::string RunOptionOf(const std::string& name, const Location& where, Diagnostics& d) {
+  const std::size_t dot = name.find('.');
+  const std::string object = name.substr(0, dot);
+  if (dot == std::string::npos || (object != "run" && object != "record")) return "";
+  const std::vector<std::string> keys = RunOptionKeys(object, {});
+  const std::string key = name.substr(dot + 1);
+  if (std::find(keys.begin(), keys.end(), key) != keys.end()) return key;
+  std::string list;
+  for (const std::string& k : keys) list += (list.empty() ? "" : ", ") + object + "." + k;
+  d.Add(where, "'" + name + "' is no run option (" + object + "'s: " + list + ")");
+  return "";
+}
+
 Factor ReadFactor(const std::string& name, const Json& json, const Location& where, Diagnostics& d,
                   bool monte_carlo) {
   Factor f;
   f.name = name;
   f.where = where;
+  f.run_option = name == "case" ? "" : RunOptionOf(name, where, d);
   const bool is_case = name == "case";  // its values are case files' paths
   if (json.is_array()) {
     if (json.empty()) d.Add(where, "expected at least one value");
@@ -199,7 +216,7 @@ Factor ReadFactor(const std::string& name, const Json& json, const Location& whe
       else ReadDistribution(r, kind->get<std::string>(), f, d);
     } else if (r.Has("values")) {
       r.AllowOnly({"values", "scale", "parameters"});
-      Factor list = ReadFactor(name, *r.Get("values"), r.At("values"), d, false);
+      Factor list = ReadFactor("", *r.Get("values"), r.At("values"), d, false);
       if (!r.Get("values")->is_array()) r.Problem("values", "expected a list");
       f.values = list.values;
     } else {
@@ -218,6 +235,12 @@ Factor ReadFactor(const std::string& name, const Json& json, const Location& whe
       if (f.values[i].is_name() || !f.values[i].unit.empty())
         d.Add(where, "a scale factor's values are plain numbers, got '" + f.values[i].Text() + "'");
   if (f.unit.empty() && !f.values.empty()) f.unit = f.values[0].unit;
+  if (f.is_run_option()) {
+    if (f.distribution || f.is_scale() || !f.parameters.empty())
+      d.Add(where, "a run option is a fixed value or a grid, not a distribution, a scale or a list of parameters");
+    f.parameters.clear();
+    return f;
+  }
   if (f.parameters.empty() && !f.is_scale()) f.parameters.push_back(name);
   return f;
 }

@@ -15,7 +15,10 @@
 //       "PTIRE": {"parameters": ["airplane.PTR", "runway.PTIRE"], "values": ["120 psi", "150 psi"]},
 //                          one value set on several parameters (one tire's pressure in two modules)
 //                          a scale factor of lookup tables (instance.block): their y values times it
-//       "airplane.VF0": {"distribution": "normal", "mean": "140 kt", "std": "5 kt"} } }
+//       "airplane.VF0": {"distribution": "normal", "mean": "140 kt", "std": "5 kt"},
+//       "run.t_end": "150 s",  "run.rtol": [1e-6, 1e-7, 1e-8],  "run.solver": ["dopri5", "cvode"] } }
+//                          a run option (engine/spec/run_options.h: "run." or "record." and its
+//                          key), fixed or a grid; checked and applied as diagram_run's flag
 //   distributions: uniform (from, to), normal (mean, std), truncated_normal (mean, std, min, max),
 //   lognormal (median, sigma_log); a Monte Carlo study's other factors are fixed values.
 //
@@ -63,8 +66,10 @@ struct Factor {
   std::vector<FactorValue> values;   // a grid's values, or the one fixed value
   std::optional<Distribution> distribution;
   std::string unit;                  // the column's unit: the first value's, or the distribution's
+  std::string run_option;            // a run option's key ("t_end" for "run.t_end"), else ""
   Location where;
   bool is_scale() const { return !tables.empty(); }
+  bool is_run_option() const { return !run_option.empty(); }
   bool is_case() const { return name == "case"; }
 };
 

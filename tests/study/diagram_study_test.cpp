@@ -11,6 +11,7 @@
 #include <fstream>
 
 #include "engine/core/json_file.h"
+#include "tests/study/sled_fixture.h"
 #include "tests/test_support.h"
 
 using namespace skidflow;
@@ -98,6 +99,31 @@ TEST_CASE("a grid study's rows are diagram_run's runs with the same --set, to th
     CHECK(s.at("inputs").at("set") == Json::array({set}));
     CHECK(s.at("inputs").at("case_file") == F111());
     CHECK(s.at("inputs").at("file_hashes").contains(F111()));
+  }
+}
+
+TEST_CASE("a study's run options are diagram_run's flags: the same rows, to the last bit", "[study][cli]") {
+  // The sled stops at 6.21619 s after V0^2/g = 310.8095 ft (sled_fixture.h): by t_end 3 s it
+  // has not; by 30 s (given as "0.5 min") it has, at either tolerance.
+  const SledFiles sled(NewTempFolder());
+  const std::string study = WriteFile(sled.folder, "study.json", R"({"name": "options", "case": "derived.json",
+    "factors": {"run.t_end": [3, "0.5 min"], "run.rtol": [1e-6, 1e-9]}})");
+  REQUIRE(Study(study + " --jobs 2 --out " + sled.folder + "/out").status == 0);
+  const Json table = LoadJsonFile(sled.folder + "/out/table.json");
+  REQUIRE(table.at("rows").size() == 4);
+  for (const Json& row : table.at("rows")) {
+    const bool early = row.at("inputs").at("run.t_end").at("unit") == "";
+    const std::string rtol = Json(row.at("inputs").at("run.rtol").at("value")).dump();
+    const std::string flags = std::string(" --t-end ") + (early ? "3" : "30") + " --rtol " + rtol;
+    INFO(flags);
+    CHECK(row.at("status") == (early ? "did not stop" : "stopped"));
+    const std::string summary = sled.folder + "/run" + row.at("run").dump() + ".json";
+    const CommandResult one = RunCommand(std::string(SKIDFLOW_DIAGRAM_RUN) + " " + sled.derived + flags +
+                                         " --allow-no-stop --summary " + summary);
+    REQUIRE(one.status == 0);
+    const Json s = LoadJsonFile(summary);
+    CHECK(row.at("metrics").at("DIST") == s.at("metrics").at("DIST").at("value"));
+    if (!early) CHECK(row.at("metrics").at("DIST").get<double>() == Approx(10000 / 32.17405).epsilon(1e-6));
   }
 }
 
@@ -200,5 +226,21 @@ TEST_CASE("the MPI ranks' table is the one-process table", "[study][cli][mpi][sl
   INFO(r.err);
   REQUIRE(r.status == 0);
   RequireSameTable(folder + "/whole", folder + "/mpi");
+  // Dealt as the ranks ask, two threads each: every run once, in the ranks' journals together.
+  const std::string mpirun = "mpirun -n 2 --oversubscribe" + root + " " + SKIDFLOW_DIAGRAM_STUDY_MPI + " " + study + " --quiet";
+  REQUIRE(RunCommand(mpirun + " --jobs 2 --out " + folder + "/threads").status == 0);
+  RequireSameTable(folder + "/whole", folder + "/threads");
+  std::size_t journal_rows = 0;
+  for (const char* name : {"/threads/journal-1-of-2.jsonl", "/threads/journal-2-of-2.jsonl"}) {
+    std::ifstream in(folder + name);
+    for (std::string line; std::getline(in, line);) ++journal_rows;
+    --journal_rows;  // the header line
+  }
+  CHECK(journal_rows == 3);
+  // Stopped after one run, then resumed under MPI: rank 0 deals only the runs not done.
+  REQUIRE(RunCommand(mpirun + " --jobs 1 --max-runs 1 --out " + folder + "/part").status == 0);
+  CHECK(LoadJsonFile(folder + "/part/table.json").at("rows").size() == 1);
+  REQUIRE(RunCommand(mpirun + " --jobs 1 --resume --out " + folder + "/part").status == 0);
+  RequireSameTable(folder + "/whole", folder + "/part");
 }
 #endif

@@ -100,6 +100,40 @@ TEST_CASE("a study's names, units and values are checked against the case before
   }
 }
 
+TEST_CASE("a study's run options are checked as diagram_run's flags are, each at its pointer", "[study][spec]") {
+  SECTION("a value the table refuses, a unit that is no time, a misspelt parameter: all at once") {
+    const std::string message = StudyErrorOf(StudyFile(
+        R"("run.rtol": [1e-6, 0], "run.t_end": "150 ft", "run.solver": "fast", "airplane.VFO": 1)"));
+    CHECK_THAT(message, Contains("/factors/run.rtol: expected a positive number, got 0"));
+    CHECK_THAT(message, Contains("/factors/run.t_end: '150 ft': run.t_end is a time"));
+    CHECK_THAT(message, Contains("/factors/run.solver: expected one of"));
+    CHECK_THAT(message, Contains("/factors/airplane.VFO"));
+  }
+  SECTION("a key under run. that is no run option") {
+    CHECK_THAT(StudyErrorOf(StudyFile(R"("run.t_ends": 150)")),
+               Contains("/factors/run.t_ends: 'run.t_ends' is no run option (run's: run.solver, run.t_start, run.t_end"));
+  }
+  SECTION("a value the case's solver does not read is refused, not dropped") {
+    // The F-111 case runs cvode; rk4 reads no rtol (engine/spec/run_options.cpp's table).
+    const std::string message = StudyErrorOf(StudyFile(R"("run.solver": "rk4", "run.dt": 1e-4, "run.rtol": 1e-7)"));
+    CHECK_THAT(message, Contains("/factors/run.rtol: the rk4 solver does not read rtol"));
+    CHECK_THAT(message, Contains("(case "));
+  }
+  SECTION("the options together: the end time after the start") {
+    CHECK_THAT(StudyErrorOf(StudyFile(R"("run.t_end": "-1 s")")),
+               Contains("/factors/run.t_end: the end time must be after the start time"));
+  }
+  SECTION("a run option is no distribution") {
+    CHECK_THAT(StudyErrorOf(StudyFile(R"("run.rtol": {"distribution": "uniform", "from": 1e-7, "to": 1e-6})",
+                                      R"(, "design": "monte_carlo", "samples": 2, "seed": 1)")),
+               Contains("/factors/run.rtol: a run option is a fixed value or a grid, not a distribution"));
+  }
+  SECTION("a time in another unit is read in seconds") {
+    const Study study(LoadStudy(StudyFile(R"("run.t_end": ["2.5 min", 100])")));
+    CHECK(study.points().size() == 2);
+  }
+}
+
 TEST_CASE("the shipped studies pass their checks against their cases", "[study][spec][slow]") {
   // 4 controllers x 5 surfaces x 7 touchdown speeds; 1000 Monte Carlo samples of one case.
   CHECK(Study(LoadStudy(SourcePath("studies/f111_touchdown_speed.json"))).points().size() == 4 * 5 * 7);
