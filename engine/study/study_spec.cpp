@@ -239,6 +239,21 @@ Factor ReadFactor(const std::string& name, const Json& json, const Location& whe
     if (f.distribution || f.is_scale() || !f.parameters.empty())
       d.Add(where, "a run option is a fixed value or a grid, not a distribution, a scale or a list of parameters");
     f.parameters.clear();
+    // A time in seconds, the option's unit, so that its column holds one unit ("0.5 min": 30 s);
+    // a value in no unit of time is left for the study's check to refuse.
+    if (RunOptionNamed(f.run_option).unit == "s") {
+      const Unit seconds = ParseUnit("s");
+      for (FactorValue& v : f.values) {
+        if (v.is_name()) continue;
+        if (!v.unit.empty()) {
+          const Unit u = ParseUnit(v.unit);
+          if (u.dimension != seconds.dimension) continue;
+          v.number = seconds.FromInternal(u.ToInternal(v.number));
+        }
+        v.unit = "s";
+      }
+      f.unit = "s";
+    }
     return f;
   }
   if (f.parameters.empty() && !f.is_scale()) f.parameters.push_back(name);

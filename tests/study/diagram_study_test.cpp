@@ -111,8 +111,12 @@ TEST_CASE("a study's run options are diagram_run's flags: the same rows, to the 
   REQUIRE(Study(study + " --jobs 2 --out " + sled.folder + "/out").status == 0);
   const Json table = LoadJsonFile(sled.folder + "/out/table.json");
   REQUIRE(table.at("rows").size() == 4);
+  CHECK_THAT(Csv(sled.folder + "/out"), Contains("run,case,run.t_end [s],run.rtol,status"));
   for (const Json& row : table.at("rows")) {
-    const bool early = row.at("inputs").at("run.t_end").at("unit") == "";
+    // Both times in seconds, the option's unit: 3 and 30.
+    CHECK(row.at("inputs").at("run.t_end").at("unit") == "s");
+    const bool early = row.at("inputs").at("run.t_end").at("value") == 3;
+    CHECK((early || row.at("inputs").at("run.t_end").at("value") == 30));
     const std::string rtol = Json(row.at("inputs").at("run.rtol").at("value")).dump();
     const std::string flags = std::string(" --t-end ") + (early ? "3" : "30") + " --rtol " + rtol;
     INFO(flags);

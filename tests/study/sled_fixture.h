@@ -13,7 +13,7 @@ struct SledFiles {
   std::string folder, diagram, base, metrics, derived;
 
   static std::string DiagramText(const std::string& force) {
-    return R"({"name": "sled", "title": "sled",
+    return R"({"name": "sled", "title": "sled", "source": "README walk-through",
       "interface": {"inputs": [], "outputs": [{"name": "V", "unit": "ft/s"}, {"name": "X", "unit": "ft"}]},
       "parameters": {"M": {"value": 1000, "unit": "lbm", "source": "test"},
                      "F": {"value": )" + force + R"(, "unit": "lbf", "source": "test"},
@@ -26,7 +26,7 @@ struct SledFiles {
     return R"([{"id": "DIST", "name": "stopping distance", "signal": "X", "take": ")" + take + R"(", "unit": "ft"}])";
   }
   static std::string BaseText(const std::string& t_end) {
-    return R"({"name": "sled_stop", "modules": [{"instance": "sled", "diagram": "sled.json"}],
+    return R"({"name": "sled_stop", "title": "the sled braked to a stop", "modules": [{"instance": "sled", "diagram": "sled.json"}],
       "run": {"solver": "dopri5", "t_end": )" + t_end + R"(, "stop": "V <= 0[ft/s]"},
       "metrics": "metrics.json"})";
   }

@@ -106,7 +106,7 @@ TEST_CASE("a study's run options are checked as diagram_run's flags are, each at
         R"("run.rtol": [1e-6, 0], "run.t_end": "150 ft", "run.solver": "fast", "airplane.VFO": 1)"));
     CHECK_THAT(message, Contains("/factors/run.rtol: expected a positive number, got 0"));
     CHECK_THAT(message, Contains("/factors/run.t_end: '150 ft': run.t_end is a time"));
-    CHECK_THAT(message, Contains("/factors/run.solver: expected one of"));
+    CHECK_THAT(message, Contains("/factors/run.solver: expected rk4, dopri5 or cvode, got fast"));
     CHECK_THAT(message, Contains("/factors/airplane.VFO"));
   }
   SECTION("a key under run. that is no run option") {
