@@ -5,7 +5,6 @@
 #include <set>
 #include <thread>
 
-#include "engine/core/units.h"
 #include "engine/model/linker.h"
 #include "engine/run/native_evaluation.h"
 #include "engine/run/simulation.h"
@@ -47,15 +46,11 @@ std::pair<int, int> FindTable(const Case& c, const std::string& target) {
   return {module, -1};
 }
 
-// A run option's value as its flag's text: a name, or a number in the option's unit (t_end
-// "2.5 min" is "150"). Nothing, and `problem` said, for a unit the option is not in.
+// A run option's value as its flag's text: a name, or a number in the option's unit (the
+// study file's reader put every time in s). Nothing, and `problem` said, for another unit.
 std::optional<std::string> OptionText(const RunOption& o, const FactorValue& v, std::string& problem) {
   if (v.is_name()) return v.name;
-  if (v.unit.empty()) return Json(v.number).dump();  // the shortest text of the same double
-  if (o.unit == "s") {
-    const Unit u = ParseUnit(v.unit), s = ParseUnit("s");
-    if (u.dimension == s.dimension) return Json(s.FromInternal(u.ToInternal(v.number))).dump();
-  }
+  if (v.unit.empty() || (o.unit == "s" && v.unit == "s")) return Json(v.number).dump();  // shortest, exact
   problem = "'" + v.Text() + "': " + o.object + "." + o.name + " is " +
             (o.unit == "s" ? "a time (in s, or \"VALUE UNIT\" of a time)" : "a plain number (" + o.unit + ")");
   return std::nullopt;
@@ -262,7 +257,7 @@ StudyRow Study::Run(const RunPoint& point) const {
 
 void Study::RunAll(const std::vector<std::size_t>& which, int jobs, const std::function<void(const StudyRow&)>& done,
                    const std::atomic<bool>& stop) const {
-  std::size_t next = 0;  // RunAll's callers take it one thread at a time
+  std::size_t next = 0;  // the function below is called by one thread at a time
   RunAll([&]() -> std::optional<std::size_t> {
     if (next >= which.size()) return std::nullopt;
     return which[next++];
