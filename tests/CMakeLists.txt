@@ -80,6 +80,7 @@ add_executable(skidflow_tests
   tools/run_progress_test.cpp
   study/sampling_test.cpp
   study/study_spec_test.cpp
+  study/study_inputs_test.cpp
   study/diagram_study_test.cpp
 )
 target_link_libraries(skidflow_tests PRIVATE skidflow_test_main skidflow_twin)
@@ -108,3 +109,7 @@ add_test(NAME "the plot scripts convert from the CSV header's units and draw the
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/tools/plot_scripts_test.py ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties("the plot scripts convert from the CSV header's units and draw the static mu-slip curve"
                      PROPERTIES ENVIRONMENT "SKIDFLOW_CACHE_DIR=${CMAKE_BINARY_DIR}/native_cache" TIMEOUT 300)
+# tools/plot_study.py: one colour per line value across the panels, one legend, PNG and SVG.
+add_test(NAME "python: tools/plot_study.py colours and legend"
+         COMMAND Python3::Interpreter -B -m unittest -v plot_study_test
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/tools)
