@@ -44,7 +44,7 @@ std::string ExampleWithSignals(const std::string& name, const std::string& signa
 }
 }  // namespace
 
-TEST_CASE("--record SIGNAL:UNIT writes the column in that unit, the header saying it", "[cli][units]") {
+TEST_CASE("diagram_run --record SIGNAL:UNIT writes the column in that unit, the header saying it", "[cli][units]") {
   std::string plain = WriteTemp("plain.csv", ""), feet = WriteTemp("feet.csv", "");
   REQUIRE(RunCommand(kRun + " " + kExample + " --csv-digits 17 --out " + plain).status == 0);
   CommandResult r = RunCommand(kRun + " " + kExample + " --csv-digits 17 --record X:ft --record XD:ft/s --out " + feet);
@@ -64,7 +64,7 @@ TEST_CASE("--record SIGNAL:UNIT writes the column in that unit, the header sayin
   }
 }
 
-TEST_CASE("--record adds a signal the case does not record, in the unit given", "[cli][units]") {
+TEST_CASE("diagram_run --record adds a signal the case does not record, in the unit given", "[cli][units]") {
   std::string csv = WriteTemp("added.csv", "");
   CommandResult r = RunCommand(kRun + " " + kExample + " --record source.FR:kN --record X:mm --out " + csv);
   REQUIRE(r.status == 0);
