@@ -27,7 +27,7 @@ class Dopri5Stepper : public Stepper {
 
   StepperSettings settings_;
   double h_ = 0.0;  // proposed next step; 0 before the first
-  std::vector<double> k2_, k3_, k4_, k5_, k6_, k7_, stage_, x5_, error_, x0_, f0_;
+  std::vector<double> k2_, k3_, k4_, k5_, k6_, k7_, stage_, x5_, error_;
   EventLocator events_;  // a step across a switching root ends at the root
 };
 

@@ -37,6 +37,27 @@ class EventLocator {
               double& t_root);
   // How many times a step is taken again to end on a root before it is kept as it is.
   static constexpr int kPasses = 3;
+  // One step of an explicit stepper with its roots located: `advance(t, x, f, t_end)` steps
+  // from (t, x, f) toward t_end; a step across a root is taken again from its start to the
+  // root (up to kPasses times), and `retaken()` runs after each such step.
+  template <class Advance, class Retaken>
+  void Step(OdeSystem& system, double& t, std::vector<double>& x, std::vector<double>& f, double t_limit,
+            StepperStats& stats, Advance advance, Retaken retaken) {
+    Start(system, t, x, stats);
+    const double t0 = t;
+    x0_ = x;
+    f0_ = f;
+    advance(t, x, f, t_limit);
+    double t_root = t;
+    for (int pass = 0; pass < kPasses && Locate(system, t0, x0_, f0_, t, x, f, stats, t_root); ++pass) {
+      t = t0;
+      x = x0_;
+      f = f0_;
+      advance(t, x, f, t_root);
+      retaken();
+      if (pass == 0) ++stats.root_returns;
+    }
+  }
   // After a mode change (the functions are others) or a moved state.
   void Forget() { end_valid_ = false; }
 
@@ -45,6 +66,7 @@ class EventLocator {
                    const std::vector<double>& x1, const std::vector<double>& f1, std::vector<double>& out) const;
   std::vector<double> g_start_, g_end_, g_mid_, g_root_;
   std::vector<double> x_mid_;
+  std::vector<double> x0_, f0_;  // the step's start, to take it again from
   double t_end_ = 0.0;
   std::vector<double> x_end_;
   bool end_valid_ = false;  // g_end_ holds the functions at (t_end_, x_end_)

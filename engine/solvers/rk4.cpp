@@ -43,24 +43,16 @@ void Rk4Stepper::Step(OdeSystem& system, double& t, std::vector<double>& x, std:
     Advance(system, t, x, f, t_limit);
     return;
   }
-  events_.Start(system, t, x, stats_);
-  const double t0 = t;
   const long k0 = k_;
-  x0_ = x;
-  f0_ = f;
-  Advance(system, t, x, f, t_limit);
-  double t_root = t;
-  for (int pass = 0; pass < EventLocator::kPasses && events_.Locate(system, t0, x0_, f0_, t, x, f, stats_, t_root);
-       ++pass) {
-    t = t0;
-    x = x0_;
-    f = f0_;
-    Advance(system, t, x, f, t_root);
-    // The grid stays: the next step goes on to the grid point this one was bound for.
-    k_ = k0;
-    rebase_ = false;
-    if (pass == 0) ++stats_.root_returns;
-  }
+  events_.Step(system, t, x, f, t_limit, stats_,
+               [&](double& t1, std::vector<double>& x1, std::vector<double>& f1, double t_end) {
+                 Advance(system, t1, x1, f1, t_end);
+               },
+               [&] {
+                 // The grid stays: the next step goes on to the grid point this one was bound for.
+                 k_ = k0;
+                 rebase_ = false;
+               });
 }
 
 }  // namespace skidflow

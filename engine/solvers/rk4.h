@@ -23,7 +23,7 @@ class Rk4Stepper : public Stepper {
   double t_base_ = 0.0, t_last_ = 0.0;
   long k_ = 0;
   bool rebase_ = true;
-  std::vector<double> k2_, k3_, k4_, stage_, x0_, f0_;
+  std::vector<double> k2_, k3_, k4_, stage_;
   EventLocator events_;  // a step across a switching root ends at the root
 };
 
