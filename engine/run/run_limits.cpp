@@ -52,7 +52,7 @@ std::string VariableStepWorkProblem(const RunSettings& run, double max_steps, do
   return "";
 }
 
-ChatterGuard::ChatterGuard(const Model& model, double max_rate) : model_(model), max_rate_(max_rate) {
+ChatterGuard::ChatterGuard(const Model& model, double max_rate) : max_rate_(max_rate) {
   for (const auto& b : model.blocks())
     if (b->num_modes() > 0) blocks_.push_back(b.get());
 }

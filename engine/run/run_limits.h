@@ -72,7 +72,6 @@ class ChatterGuard {
   void Note(double t, const std::vector<double>& before, const std::vector<double>& after);
 
  private:
-  const Model& model_;
   double max_rate_;
   std::vector<const Block*> blocks_;          // the blocks with modes
   std::deque<std::pair<double, std::vector<int>>> window_;  // time, the blocks (indices) that switched
