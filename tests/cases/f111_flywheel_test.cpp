@@ -399,12 +399,33 @@ namespace {
 // resistance FRR = 0.02 (wheel_flywheel 4a.6) that opposes any turning; bisection. It comes
 // to 95 kt, beside the spin-up hydroplaning speed 7.7*sqrt(p) = 94 kt that NASA's tests give
 // for a non-rotating tire (against 9*sqrt(p) for spin-down).
+const double kFloodedVp = 9 * std::sqrt(150.0) * kKt;  // in/s
+
+double FloodedLockedMu(double vf) { return (1 - 0.93 * std::min(vf / kFloodedVp, 1.0)) * (0.1 + 0.6 * std::exp(-vf / (30 * 12.0))); }
+
 double FloodedSpinUpSpeed() {
-  const double vp = 9 * std::sqrt(150.0) * kKt, vc = 30 * 12.0;
-  auto locked_mu = [&](double vf) { return (1 - 0.93 * std::min(vf / vp, 1.0)) * (0.1 + 0.6 * std::exp(-vf / vc)); };
-  double lo = 25 * kKt, hi = vp;  // locked_mu(lo) > FRR > locked_mu(hi)
-  for (int k = 0; k < 60; ++k) (locked_mu((lo + hi) / 2) > 0.02 ? lo : hi) = (lo + hi) / 2;
+  double lo = 25 * kKt, hi = kFloodedVp;  // FloodedLockedMu(lo) > FRR > FloodedLockedMu(hi)
+  for (int k = 0; k < 60; ++k) (FloodedLockedMu((lo + hi) / 2) > 0.02 ? lo : hi) = (lo + hi) / 2;
   return (lo + hi) / 2;
+}
+
+// A lock of issue 16 (slip above 0.9 for longer than 0.5 s, above 25 kt), as sample indices.
+struct LockSpan {
+  std::size_t begin, end;  // end: the first sample no longer locked
+};
+
+std::vector<LockSpan> Locks(const RunResult& r) {
+  const std::vector<double> t = Column(r, "t"), sr = Column(r, "SR"), vf = Column(r, "VF");
+  std::vector<LockSpan> out;
+  std::size_t start = 0;
+  bool in_lock = false;
+  for (std::size_t i = 0; i <= sr.size(); ++i) {
+    bool locked = i < sr.size() && sr[i] > 0.9 && vf[i] > 25 * kKt;
+    if (locked && !in_lock) start = i;
+    if (!locked && in_lock && t[i - 1] - t[start] > 0.5) out.push_back({start, i});
+    in_lock = locked;
+  }
+  return out;
 }
 
 // The lowest ground speed above 25 kt at which the wheel is locked, in/s; 0 if never. A lock is
@@ -412,18 +433,11 @@ double FloodedSpinUpSpeed() {
 // within a cycle is no lock: at 32 kt on flooded the modulated wheel passes 0.9 for 78 ms in one
 // skid, 495 in/s of slip velocity, as deep as its skids at 58 kt, where it is slip 0.46.)
 double LowestLockedSpeed(const RunResult& r) {
-  const std::vector<double> t = Column(r, "t"), sr = Column(r, "SR"), vf = Column(r, "VF");
+  const std::vector<double> vf = Column(r, "VF");
   double lowest = 0;
-  std::size_t start = 0;
-  bool in_lock = false;
-  for (std::size_t i = 0; i <= sr.size(); ++i) {
-    bool locked = i < sr.size() && sr[i] > 0.9 && vf[i] > 25 * kKt;
-    if (locked && !in_lock) start = i;
-    if (!locked && in_lock && t[i - 1] - t[start] > 0.5)
-      for (std::size_t j = start; j < i; ++j)
-        if (lowest == 0 || vf[j] < lowest) lowest = vf[j];
-    in_lock = locked;
-  }
+  for (const LockSpan& lock : Locks(r))
+    for (std::size_t j = lock.begin; j < lock.end; ++j)
+      if (lowest == 0 || vf[j] < lowest) lowest = vf[j];
   return lowest;
 }
 
@@ -443,4 +457,98 @@ TEST_CASE("F-111 flywheel antiskid, flooded: the wheel spins back up once the ai
   CHECK(modulated.result.stop_reason == "stop condition 'VF <= 1[ft/s]'");
   CHECK(LowestLockedSpeed(modulated.result) > 0.9 * v_spin);
   CHECK(LowestLockedSpeed(locked.result) < 0.5 * v_spin);
+}
+
+// Issue 16, flooded: the locks of 52-57 s are total dynamic hydroplaning with the brake released,
+// which no controller can overcome: above the spin-up speed (95 kt, FloodedSpinUpSpeed) the
+// locked tire's friction is below the rolling resistance FRR = 0.02 that spins the free wheel
+// down. So the criterion the issue means is measured: (1) the antiskid holds no brake on a locked
+// wheel: from 0.5 s after each lock begins the brake torque is zero; (2) the wheel spins back up
+// below the spin-up speed, in the time the friction's growth takes by hand. Below it the net
+// friction torque grows as the airplane slows, (dmu/dV)*a*t*FNM*RUR, so the wheel (IW + IB =
+// 18 slug*ft^2, wheel_flywheel.json) gains the 10 % of its rolling speed that ends the lock in
+// t = sqrt(2*I*0.1*V/RUR/(FNM*RUR*(dmu/dV)*a)): 3.55 s at 0.62 kt/s, 23,400 lbf. The run's
+// deceleration a enters the hand value (the wheel, not the airplane, is under test). The hand
+// value ignores the friction's rise as the slip velocity falls, so it is an upper estimate.
+TEST_CASE("F-111 flywheel antiskid, flooded: no brake is held on the hydroplaning wheel, which spins up in the hand time", "[f111][surfaces]") {
+  const double v_spin = FloodedSpinUpSpeed();
+  const double dmu_dv = (FloodedLockedMu(v_spin - 1) - FloodedLockedMu(v_spin + 1)) / 2;  // per in/s of speed lost
+  const double inertia = 18 * 12.0;                                               // lbf*in*s^2
+  for (const char* k : {"on_off_mechanical", "on_off_electrical", "modulated"}) {
+    INFO(k);
+    const Stop s = RunF111(k, 3, [](Case& c) { c.run.t_end = 150; });
+    const RunResult& r = s.result;
+    const std::vector<double> t = Column(r, "t"), vf = Column(r, "VF"), tbt = Column(r, "TBT"), fnm = Column(r, "FNM"),
+                              rur = Column(r, "RUR");
+    const std::vector<LockSpan> locks = Locks(r);
+    REQUIRE(!locks.empty());  // the hydroplaning lock
+    for (const LockSpan& lock : locks) {
+      double held = 0;
+      for (std::size_t i = lock.begin; i < lock.end; ++i)
+        if (t[i] > t[lock.begin] + 0.5) held = std::max(held, tbt[i]);
+      INFO("lock " << t[lock.begin] << "-" << t[lock.end - 1] << " s, largest brake torque after its first 0.5 s " << held << " lbf*in");
+      CHECK(held == 0.0);
+    }
+    // The last lock ends below the spin-up speed, as long after the airplane passes it as the hand value.
+    const LockSpan& last = locks.back();
+    std::size_t i0 = 0;
+    while (i0 < vf.size() && vf[i0] > v_spin) ++i0;
+    REQUIRE(i0 < vf.size());
+    auto speed_at = [&](double when) {
+      std::size_t i = 0;
+      while (i + 1 < t.size() && t[i] < when) ++i;
+      return vf[i];
+    };
+    const double decel = (speed_at(t[i0] - 2) - speed_at(t[i0] + 2)) / 4;
+    const double hand = std::sqrt(2 * inertia * 0.1 * v_spin / rur[i0] / (fnm[i0] * rur[i0] * dmu_dv * decel));
+    const double measured = t[last.end] - t[i0];
+    INFO("spin-up speed " << v_spin / kKt << " kt passed at " << t[i0] << " s; lock ends at " << vf[last.end] / kKt << " kt, "
+                          << measured << " s later; hand " << hand << " s");
+    CHECK(vf[last.end] < v_spin);
+    CHECK(hand > 3.0);  // the hand value at this deceleration and load, 3.55 s
+    CHECK(hand < 4.0);
+    CHECK(measured > 0.7 * hand);
+    CHECK(measured <= hand);
+  }
+}
+
+// Issue 16, snow (runway_flywheel 9.1-9.2, 9.13: MU0 0.30, MUI 0.20, VC 30 ft/s, peak 0.289): a
+// locked tire slides at 0.2 + 0.1*exp(-VF/VC), 0.69 of the peak at 140 kt and 0.78 at 25 kt, so
+// the locked stop's distance-equivalent efficiency lies between (the last 25 kt, 3 % of the
+// distance, above). The on-off controllers fail the issue's ordering here, and why is asserted:
+// the full metered brake torque is far above the tire's peak torque (275,000 against 166,000
+// lbf*in at 56 kt), so the braked part of each cycle is a skid, whose friction is at most 0.78
+// of the peak; and after each release the tire rolls free (friction under 0.1 of the peak)
+// while the valve strokes and the brake refills its running clearance. An on-off cycle then
+// averages at most 0.78*(1 - f) + 0.1*f of the peak, f the free-rolling fraction, which beats
+// the lock's 0.69 only for f below 1 - 0.69/0.78 = 11.5 %. The same is reported of automotive
+// antilock braking on fresh snow, somewhat better with the system off (SAE 940724). What the
+// on-off controllers do meet is 14 CFR 25.109's default efficiency for on-off systems, 0.30.
+TEST_CASE("F-111 flywheel antiskid, snow: the lock's hand efficiency, and why an on-off cycle cannot beat it", "[f111][surfaces]") {
+  const Stop none = RunF111("no_antiskid", 4, [](Case& c) { c.run.t_end = 150; });
+  INFO("no antiskid: distance-equivalent efficiency " << none.m.at("EFFD"));
+  CHECK(none.m.at("EFFD") > 0.69);
+  CHECK(none.m.at("EFFD") < 0.80);
+  const Stop modulated = RunF111("modulated", 4, [](Case& c) { c.run.t_end = 150; });
+  CHECK(modulated.m.at("EFFD") > none.m.at("EFFD"));
+  for (const char* k : {"on_off_mechanical", "on_off_electrical"}) {
+    INFO(k);
+    const Stop s = RunF111(k, 4, [](Case& c) { c.run.t_end = 150; });
+    const std::vector<double> vf = Column(s.result, "VF"), xf = Column(s.result, "XF"), mu = Column(s.result, "MU"),
+                              mupk = Column(s.result, "MUPK");
+    double all = 0, free = 0, braked = 0, braked_mu = 0;
+    for (std::size_t i = 1; i < vf.size(); ++i) {
+      if (vf[i] < 25 * kKt) continue;
+      const double dx = xf[i] - xf[i - 1], ratio = mu[i] / mupk[i];
+      all += dx;
+      if (ratio < 0.1) free += dx;
+      else braked += dx, braked_mu += ratio * dx;
+    }
+    INFO("free-rolling fraction " << free / all << ", braked part's mean friction " << braked_mu / braked
+                                  << " of the peak; distance-equivalent efficiency " << s.m.at("EFFD"));
+    CHECK(braked_mu / braked <= 0.78);
+    CHECK(free / all > 0.115);
+    CHECK(s.m.at("EFFD") < none.m.at("EFFD"));
+    CHECK(s.m.at("EFFD") >= 0.30);
+  }
 }
