@@ -4,7 +4,8 @@
 Runs each case of cases/f111/<controller>.json with --set runway.SURFACE=<code> and
 prints, per stop: whether it stopped, distance, the longest lock above the cut-off speed,
 friction-work efficiency (the case's EFF metric), distance-equivalent efficiency, releases,
-cycling frequency, peak brake pressure and peak drag load.
+cycling frequency, peak brake pressure, peak drag load and the brake torque held on a locked wheel
+(the largest once a lock is 0.5 s old, lbf*in; 0 when the antiskid releases every lock).
 
 Distance-equivalent efficiency is the case's EFFD metric (cases/metrics/f111_flywheel.json
 says how it is defined): the constant fraction of the runway's peak friction MUPK*FNM that, with
@@ -61,6 +62,22 @@ def longest_lock(c):
     return best
 
 
+def held_brake(c):
+    """The largest brake torque, lbf*in, once a lock (as longest_lock's, longer than 0.5 s) is 0.5 s old: the
+    antiskid must not hold a brake on a locked wheel (issue 16; on flooded the lock is hydroplaning, which
+    the released wheel cannot overcome above the spin-up speed)."""
+    held = 0.0
+    start = None
+    for t, sr, vf, tbt in zip(c["t"], c["SR"], c["VF"], c["TBT"]):
+        if sr > LOCK_SLIP and vf > LOCK_CHECK_KT * KT:
+            start = t if start is None else start
+            if t > start + 0.5:
+                held = max(held, tbt)
+        else:
+            start = None
+    return held
+
+
 def run(runner, controller, surface, out_csv, out_summary, extra=()):
     case = os.path.join("cases", "f111", f"{controller}.json")
     cmd = [runner, case, "--set", f"runway.SURFACE={SURFACES[surface]}", "--out", out_csv,
@@ -83,6 +100,7 @@ def analyse(summary, c):
         "v_end_kt": c["VF"][-1] / KT,
         "t_s": c["t"][-1],
         "longest_lock_s": longest_lock(c),
+        "held_brake_lbf_in": held_brake(c),
         "eff": value("EFF"),
         "eff_distance": value("EFFD"),  # withheld by the summary when the run did not stop
         "releases": value("CYCLES"),
@@ -126,14 +144,14 @@ def main():
 
         with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
             results = {f"{k}:{s}": r for (k, s), r in zip(runs, pool.map(one, runs))}
-    head = f"{'surface':8} {'controller':18} {'stop':>4} {'dist ft':>8} {'v_end kt':>8} {'lock s':>6} {'eff':>5} {'eff_d':>5} {'rel':>5} {'Hz':>5} {'PBmax':>6} {'Fdrag':>6}"
+    head = f"{'surface':8} {'controller':18} {'stop':>4} {'dist ft':>8} {'v_end kt':>8} {'lock s':>6} {'eff':>5} {'eff_d':>5} {'rel':>5} {'Hz':>5} {'PBmax':>6} {'Fdrag':>6} {'held':>6}"
     print(head)
     for s in surfaces:
         for k in controllers:
             r = results[f"{k}:{s}"]
             print(f"{s:8} {k:18} {'yes' if r['stopped'] else 'NO':>4} {r['distance_ft']:8.0f} {r['v_end_kt']:8.1f} "
                   f"{r['longest_lock_s']:6.2f} {r['eff']:5.2f} {r['eff_distance']:5.2f} {r['releases']:5.0f} "
-                  f"{r['cycling_hz']:5.2f} {r['peak_pb_psi']:6.0f} {r['peak_drag_lbf']:6.0f}")
+                  f"{r['cycling_hz']:5.2f} {r['peak_pb_psi']:6.0f} {r['peak_drag_lbf']:6.0f} {r['held_brake_lbf_in']:6.0f}")
     if args.json:
         with open(args.json, "w") as f:
             json.dump(results, f, indent=1)
