@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <complex>
+#include <map>
 
 #include "tests/test_support.h"
 
@@ -22,11 +23,12 @@ constexpr double kHOFC = 28.8, kHOFP = 0.20, kGFM = 1.5, kVFS = 17, kVFR = kVFS 
 const double kOmegaN = std::sqrt(kCB1 / kWBB);
 const double kDB1 = 0.01 * kCB1 / kOmegaN;
 
-std::string BrakeCase(const std::string& run, const std::string& extra = "") {
+std::string BrakeCase(const std::string& run, const std::string& extra = "",
+                      const std::string& brake = SourcePath("diagrams/brake.json")) {
   return R"({"name": "brake_test", "title": "brake driven by pressure and wheel speed",
     "modules": [
       {"instance": "drive", "diagram": ")" + SourcePath("diagrams/examples/brake_drive.json") + R"("},
-      {"instance": "brake", "diagram": ")" + SourcePath("diagrams/brake.json") + R"("}],
+      {"instance": "brake", "diagram": ")" + brake + R"("}],
     "run": )" + run + extra + "}";
 }
 
@@ -43,6 +45,39 @@ std::vector<std::string> Join(std::vector<std::string> a, const std::vector<std:
 double StaticXp(double pb) { return (pb * kABP - kFBR0 + kCB1 * kSB1) / (kCB1 + kCBR); }
 
 Model LinkBrake() { return LinkDiagramFile("diagrams/brake.json"); }
+
+// The torque's response on the §II.4.A bench (cases/brake_bench.json's setting): P1 psi of
+// sinusoid at `cps` about 1000 psi, the wheel at 100 rad/s, from the frictionless static
+// point; the first 0.9 s (the start transient, tau = 0.15 s) dropped, 20 periods fitted.
+struct Response {
+  double gain;          // torque over pressure amplitude, lbf*in/psi
+  double phase;         // of torque against pressure, rad in (-pi, pi]
+  double lag_deg;       // of torque behind pressure, -phase in degrees
+  double xpd_amplitude; // of the piston velocity, in/s
+};
+Response BenchResponse(double cps, const std::vector<std::string>& sets, const std::string& tolerances,
+                       const std::string& brake = SourcePath("diagrams/brake.json")) {
+  double w = 2 * M_PI * cps;
+  double t_end = 0.9 + 20.0 / cps;
+  std::string run = R"({"solver": "dopri5", )" + tolerances + R"(, "max_step": )" + std::to_string(0.02 / cps) +
+                    R"(, "t_end": )" + std::to_string(t_end) + R"(},
+      "record": {"signals": ["PB", "TBT", "XPD"], "interval": )" + std::to_string(0.01 / cps) + "}";
+  std::string initial = R"(, "initial": {"XP": )" + std::to_string(StaticXp(1000)) + "}";
+  std::vector<std::string> all = {"drive.P0=1000", "drive.P1=100", "drive.FP=" + std::to_string(cps), "drive.W0=100"};
+  RunResult r = RunCaseText(BrakeCase(run, initial, brake), Join(all, sets));
+  std::vector<double> t, pb, tbt, xpd;
+  std::vector<double> ta = Column(r, "t"), pa = Column(r, "PB"), qa = Column(r, "TBT"), va = Column(r, "XPD");
+  for (std::size_t i = 0; i < ta.size(); ++i)
+    if (ta[i] >= 0.9) { t.push_back(ta[i]); pb.push_back(pa[i]); tbt.push_back(qa[i]); xpd.push_back(va[i]); }
+  Sinusoid p = FitSinusoid(t, pb, w), q = FitSinusoid(t, tbt, w), v = FitSinusoid(t, xpd, w);
+  double phase = std::remainder(q.phase - p.phase, 2 * M_PI);
+  return Response{q.amplitude / p.amplitude, phase, -phase * 180 / M_PI, v.amplitude};
+}
+const std::string kFrictionTolerances = R"("rtol": 1e-8, "atol": 1e-11)";
+
+// MUBS at the bench's 100 rad/s (VB = 625 in/s, eq 1.10), and the torque per unit stack force (eq 1.9).
+const double kBenchMubs = 0.10 + 0.05 * std::exp(-0.03 * 625.0);
+const double kTorquePerForce = 2 * kRBT * kNR * kBenchMubs;
 
 }  // namespace
 
@@ -221,27 +256,13 @@ TEST_CASE("brake torque response to sinusoidal pressure matches the linear singl
   // + i*w*DB1) with K = CB1 + CBR, and TBT = 2*RBT*NR*MUBS*FB at constant wheel speed.
   for (double cps : {10.0, 100.0, 1000.0}) {
     double w = 2 * M_PI * cps;
-    double t_end = 0.9 + 20.0 / cps;  // 0.9 s for the start transient (tau = 0.15 s), then 20 periods
-    std::string run = R"({"solver": "dopri5", "rtol": 1e-9, "atol": 1e-12, "max_step": )" + std::to_string(0.02 / cps) +
-                      R"(, "t_end": )" + std::to_string(t_end) + R"(},
-      "record": {"signals": ["PB", "TBT"], "interval": )" + std::to_string(0.01 / cps) + "}";
-    std::string initial = R"(, "initial": {"XP": )" + std::to_string(StaticXp(1000)) + "}";
-    RunResult r = RunCaseText(BrakeCase(run, initial),
-                              Join({"drive.P0=1000", "drive.P1=100", "drive.FP=" + std::to_string(cps),
-                                    "drive.W0=100"}, kNoFriction));
-    std::vector<double> t, pb, tbt;
-    std::vector<double> ta = Column(r, "t"), pa = Column(r, "PB"), qa = Column(r, "TBT");
-    for (std::size_t i = 0; i < ta.size(); ++i)
-      if (ta[i] >= 0.9) { t.push_back(ta[i]); pb.push_back(pa[i]); tbt.push_back(qa[i]); }
-    Sinusoid p = FitSinusoid(t, pb, w), q = FitSinusoid(t, tbt, w);
-    const double mubs = 0.10 + 0.05 * std::exp(-0.03 * 625.0);
+    Response r = BenchResponse(cps, kNoFriction, R"("rtol": 1e-9, "atol": 1e-12)");
     std::complex<double> h = kABP * std::complex<double>(kCB1, w * kDB1) /
-                             std::complex<double>(kCB1 + kCBR - kWBB * w * w, w * kDB1) * (2 * kRBT * kNR * mubs);
-    INFO(cps << " cps: torque/pressure " << q.amplitude / p.amplitude << " vs " << std::abs(h) << ", phase "
-              << (q.phase - p.phase) * 180 / M_PI << " deg vs " << std::arg(h) * 180 / M_PI);
-    CHECK_THAT(q.amplitude / p.amplitude, WithinRel(std::abs(h), 2e-3));
-    double phase = std::remainder(q.phase - p.phase, 2 * M_PI);
-    CHECK_THAT(phase, WithinAbs(std::arg(h), 2e-3));
+                             std::complex<double>(kCB1 + kCBR - kWBB * w * w, w * kDB1) * kTorquePerForce;
+    INFO(cps << " cps: torque/pressure " << r.gain << " vs " << std::abs(h) << ", phase " << r.phase * 180 / M_PI
+              << " deg vs " << std::arg(h) * 180 / M_PI);
+    CHECK_THAT(r.gain, WithinRel(std::abs(h), 2e-3));
+    CHECK_THAT(r.phase, WithinAbs(std::arg(h), 2e-3));
   }
 }
 
@@ -252,29 +273,10 @@ TEST_CASE("brake torque response to sinusoidal pressure matches the linear singl
 // 1000 psi, the wheel at 100 rad/s (cases/brake_bench.json), friction on. VFS was identified
 // from the 10 cps lag alone (diagrams/brake.json); the rest is predicted and compared.
 TEST_CASE("brake torque responds to ±100 psi at 10, 100 and 1000 cps, against the report's §II.4.A", "[brake]") {
-  struct Response {
-    double gain, lag_deg;
-  };
-  auto respond = [](double cps) {
-    double w = 2 * M_PI * cps;
-    double t_end = 0.9 + 20.0 / cps;
-    std::string run = R"({"solver": "dopri5", "rtol": 1e-8, "atol": 1e-11, "max_step": )" + std::to_string(0.02 / cps) +
-                      R"(, "t_end": )" + std::to_string(t_end) + R"(},
-      "record": {"signals": ["PB", "TBT"], "interval": )" + std::to_string(0.01 / cps) + "}";
-    std::string initial = R"(, "initial": {"XP": )" + std::to_string(StaticXp(1000)) + "}";
-    RunResult r = RunCaseText(BrakeCase(run, initial), {"drive.P0=1000", "drive.P1=100", "drive.FP=" + std::to_string(cps),
-                                                       "drive.W0=100"});
-    std::vector<double> t, pb, tbt;
-    std::vector<double> ta = Column(r, "t"), pa = Column(r, "PB"), qa = Column(r, "TBT");
-    for (std::size_t i = 0; i < ta.size(); ++i)
-      if (ta[i] >= 0.9) { t.push_back(ta[i]); pb.push_back(pa[i]); tbt.push_back(qa[i]); }
-    Sinusoid p = FitSinusoid(t, pb, w), q = FitSinusoid(t, tbt, w);
-    double lag = -std::remainder(q.phase - p.phase, 2 * M_PI) * 180 / M_PI;
-    return Response{q.amplitude / p.amplitude, lag};
-  };
-  const Response r10 = respond(10), r100 = respond(100), r1000 = respond(1000);
-  const double mubs = 0.10 + 0.05 * std::exp(-0.03 * 625.0), k = kCB1 + kCBR;
-  const double static_gain = kABP * kCB1 / k * 2 * kRBT * kNR * mubs;  // lbf*in/psi, the frictionless 0 Hz gain
+  const Response r10 = BenchResponse(10, {}, kFrictionTolerances), r100 = BenchResponse(100, {}, kFrictionTolerances),
+                 r1000 = BenchResponse(1000, {}, kFrictionTolerances);
+  const double k = kCB1 + kCBR;
+  const double static_gain = kABP * kCB1 / k * kTorquePerForce;  // lbf*in/psi, the frictionless 0 Hz gain
   INFO("lags " << r10.lag_deg << ", " << r100.lag_deg << ", " << r1000.lag_deg << " deg; 1000/10 cps amplitude "
                << r1000.gain / r10.gain);
   // It responds at every frequency: at 10 cps nearly the static gain (cos of the lag), at
@@ -298,4 +300,94 @@ TEST_CASE("brake torque responds to ±100 psi at 10, 100 and 1000 cps, against t
   // of its static gain whatever its friction (4.6 %), short of the report's 20 %.
   const double w1000 = 2 * M_PI * 1000;
   CHECK(r1000.gain / static_gain < k / (kWBB * w1000 * w1000 - k));
+}
+
+namespace {
+
+// At ±100 psi the friction's normal force (eqs 1.5-1.6) barely moves from its value at the
+// static point of 1000 psi, N0 = HOFC + HOFP*1000 + TBT0*(MUK*(HB1/RBI + 1/RBO) + MUKP*HB2/RBP),
+// TBT0 = 97,849 lbf*in: 3,662 lbf; the sliding friction GFM*N0 = 5,493 lbf is four times the
+// drive ABP*100 psi = 1,330 lbf.
+double StaticNormalForce() {
+  const double tbt0 = kTorquePerForce * kCB1 * (StaticXp(1000) - kSB1);
+  return kHOFC + kHOFP * 1000 + tbt0 * (kMUK * (kHB1 / kRBI + 1 / kRBO) + kMUKP * kHB2 / kRBT);
+}
+
+// The brake as a linear single mass with a viscous friction c (lbf*s/in) beside the stack's
+// DB1: torque over pressure, ABP*(CB1 + i*w*DB1)/(K - WBB*w^2 + i*w*(DB1 + c)) times eq 1.9.
+std::complex<double> DamperBrake(double cps, double c) {
+  const double w = 2 * M_PI * cps;
+  return kABP * std::complex<double>(kCB1, w * kDB1) /
+         std::complex<double>(kCB1 + kCBR - kWBB * w * w, w * (kDB1 + c)) * kTorquePerForce;
+}
+
+double TanDeg(double degrees) { return std::tan(degrees * M_PI / 180); }
+
+}  // namespace
+
+// Issue 15, the reason for each §II.4.A band. At ±100 psi the piston's velocity never leaves
+// GF's linear rise below VFR (eq 1.4, Figure 4), so the friction GF*N is a viscous damper
+// c = GFM*N0/VFR = 3,231 lbf*s/in and the brake a linear single mass: its lag obeys
+// tan(lag) = c*w/(K - WBB*w^2), tenfold per decade of frequency (12.9-fold from 10 to 100 cps
+// with the mass), where the report's 15-20 -> 40-50 degrees is 2.3- to 4.4-fold. So 17.5
+// degrees at 10 cps forces 76 at 100, whatever VFR and VFS are.
+TEST_CASE("brake friction at ±100 psi is a viscous damper: the lags from 10 to 1000 cps follow the linear law", "[brake]") {
+  const double c = kGFM * StaticNormalForce() / kVFR, k = kCB1 + kCBR;
+  std::map<double, Response> r;
+  for (double cps : {10.0, 20.0, 50.0, 100.0, 1000.0}) {
+    r[cps] = BenchResponse(cps, {}, kFrictionTolerances);
+    const double w = 2 * M_PI * cps;
+    const std::complex<double> h = DamperBrake(cps, c);
+    // The piston's velocity amplitude, w*ABP*100/|K - WBB*w^2 + i*w*(DB1 + c)|: 0.13 to 0.40 in/s.
+    const double v = w * kABP * 100 / std::abs(std::complex<double>(k - kWBB * w * w, w * (kDB1 + c)));
+    INFO(cps << " cps: lag " << r[cps].lag_deg << " deg vs " << -std::arg(h) * 180 / M_PI << ", gain " << r[cps].gain
+             << " vs " << std::abs(h) << ", XPD amplitude " << r[cps].xpd_amplitude << " vs " << v << " in/s");
+    CHECK_THAT(r[cps].xpd_amplitude, WithinRel(v, 0.02));
+    CHECK(r[cps].xpd_amplitude < 0.5 * kVFR);  // inside the rise: why the friction is linear
+    CHECK_THAT(r[cps].lag_deg, WithinAbs(-std::arg(h) * 180 / M_PI, 0.5));
+    CHECK_THAT(r[cps].gain, WithinRel(std::abs(h), 0.01));
+  }
+  // The damper's law, with the stack damper's lead atan(w*DB1/CB1) added back: tan of the
+  // denominator's angle is (c + DB1)*w/(K - WBB*w^2).
+  auto denominator_tan = [&](double cps) {
+    const double w = 2 * M_PI * cps;
+    return TanDeg(r[cps].lag_deg + std::atan(w * kDB1 / kCB1) * 180 / M_PI);
+  };
+  const double w10 = 2 * M_PI * 10;
+  for (double cps : {20.0, 50.0, 100.0}) {
+    const double w = 2 * M_PI * cps;
+    CHECK_THAT(denominator_tan(cps) / denominator_tan(10), WithinRel((w / w10) * (k - kWBB * w10 * w10) / (k - kWBB * w * w), 0.02));
+  }
+  // The report's two bands allow at most tan(50)/tan(15) = 4.4 from 10 to 100 cps, about a third of the law's 12.9.
+  CHECK(TanDeg(50) / TanDeg(15) < denominator_tan(100) / denominator_tan(10) / 2.5);
+
+  // The 1000 cps amplitude. A single mass on the stack's K responds at most K/(WBB*w^2 - K) =
+  // 4.6 % of its static gain, whatever its friction; a viscous friction that lags 10 cps by
+  // lag10 allows at most |H(1000)|/|H(10)| <= (w10/w1000)/sin(lag10) (|H(1000)| <= ABP*CB1/(w*c),
+  // |H(10)| = ABP*CB1*sin(lag10)/(w10*c)), 3.2 % here and 3.9 % for the report's lowest 15
+  // degrees, whatever the mass and the stiffness: the report's 20 % is out of any viscous reach.
+  const double w1000 = 2 * M_PI * 1000;
+  const double ratio = r[1000].gain / r[10].gain;
+  const double viscous_bound = (w10 / w1000) / std::sin(r[10].lag_deg * M_PI / 180) *
+                               std::abs(std::complex<double>(kCB1, w1000 * kDB1)) / kCB1;
+  INFO("1000/10 cps amplitude " << ratio << ", viscous bound " << viscous_bound);
+  CHECK(ratio < viscous_bound);
+  CHECK(ratio > 0.8 * viscous_bound);  // the mass takes the rest (2.7 % against 3.2 %)
+  CHECK(viscous_bound < k / (kWBB * w1000 * w1000 - k));
+  CHECK((w10 / w1000) / std::sin(15 * M_PI / 180) < 0.2 / 5);
+  // What the report's 20 % would need of a single mass: with the torque lagging 110-150
+  // degrees, |1 - r^2| = |cos(lag1000)|/(0.2*cos(lag10)) (r = w/wn, the 10 cps amplitude cos(lag10)
+  // of the static one): wn = 598-425 cps, 2-3 times the seed's sqrt((CB1 + CBR)/WBB) = 210.6 cps
+  // (eq 1.15's 1315 rad/s). It needs a stack 4-8 times stiffer than Figure 6's CB1, or 4-8
+  // times less moving mass than the 138 lbm heat sink (17-34 lbm, a pressure plate and a disc,
+  // against the report's finding that all discs move in phase); the support compliance its
+  // analog had acts in series with the stack and lowers wn.
+  auto implied_cps = [](double lag1000) {
+    return 1000 / std::sqrt(1 + std::abs(std::cos(lag1000 * M_PI / 180)) / (0.2 * std::cos(17.5 * M_PI / 180)));
+  };
+  const double seed_cps = std::sqrt(k / kWBB) / (2 * M_PI);
+  CHECK_THAT(seed_cps, WithinRel(210.6, 1e-3));
+  CHECK_THAT(implied_cps(150), WithinRel(425, 0.01));
+  CHECK_THAT(implied_cps(110), WithinRel(598, 0.01));
+  CHECK(implied_cps(150) > 2 * seed_cps);
 }
