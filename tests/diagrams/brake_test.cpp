@@ -6,6 +6,7 @@
 #include <complex>
 #include <map>
 
+#include "engine/core/file_access.h"
 #include "tests/test_support.h"
 
 using namespace skidflow;
@@ -55,11 +56,11 @@ struct Response {
   double lag_deg;       // of torque behind pressure, -phase in degrees
   double xpd_amplitude; // of the piston velocity, in/s
 };
-Response BenchResponse(double cps, const std::vector<std::string>& sets, const std::string& tolerances,
+Response BenchResponse(double cps, const std::vector<std::string>& sets, const std::string& solver,
                        const std::string& brake = SourcePath("diagrams/brake.json")) {
   double w = 2 * M_PI * cps;
   double t_end = 0.9 + 20.0 / cps;
-  std::string run = R"({"solver": "dopri5", )" + tolerances + R"(, "max_step": )" + std::to_string(0.02 / cps) +
+  std::string run = "{" + solver + R"(, "max_step": )" + std::to_string(0.02 / cps) +
                     R"(, "t_end": )" + std::to_string(t_end) + R"(},
       "record": {"signals": ["PB", "TBT", "XPD"], "interval": )" + std::to_string(0.01 / cps) + "}";
   std::string initial = R"(, "initial": {"XP": )" + std::to_string(StaticXp(1000)) + "}";
@@ -73,7 +74,10 @@ Response BenchResponse(double cps, const std::vector<std::string>& sets, const s
   double phase = std::remainder(q.phase - p.phase, 2 * M_PI);
   return Response{q.amplitude / p.amplitude, phase, -phase * 180 / M_PI, v.amplitude};
 }
-const std::string kFrictionTolerances = R"("rtol": 1e-8, "atol": 1e-11)";
+const std::string kFrictionTolerances = R"("solver": "dopri5", "rtol": 1e-8, "atol": 1e-11)";
+// The stiff variants below (a damper of 3e5 lbf*s/in on 0.36 lbf*s^2/in, a friction of infinite
+// slope at rest) take an implicit solver.
+const std::string kStiffTolerances = R"("solver": "cvode", "rtol": 1e-8, "atol": 1e-11)";
 
 // MUBS at the bench's 100 rad/s (VB = 625 in/s, eq 1.10), and the torque per unit stack force (eq 1.9).
 const double kBenchMubs = 0.10 + 0.05 * std::exp(-0.03 * 625.0);
@@ -256,7 +260,7 @@ TEST_CASE("brake torque response to sinusoidal pressure matches the linear singl
   // + i*w*DB1) with K = CB1 + CBR, and TBT = 2*RBT*NR*MUBS*FB at constant wheel speed.
   for (double cps : {10.0, 100.0, 1000.0}) {
     double w = 2 * M_PI * cps;
-    Response r = BenchResponse(cps, kNoFriction, R"("rtol": 1e-9, "atol": 1e-12)");
+    Response r = BenchResponse(cps, kNoFriction, R"("solver": "dopri5", "rtol": 1e-9, "atol": 1e-12)");
     std::complex<double> h = kABP * std::complex<double>(kCB1, w * kDB1) /
                              std::complex<double>(kCB1 + kCBR - kWBB * w * w, w * kDB1) * kTorquePerForce;
     INFO(cps << " cps: torque/pressure " << r.gain << " vs " << std::abs(h) << ", phase " << r.phase * 180 / M_PI
@@ -390,4 +394,69 @@ TEST_CASE("brake friction at ±100 psi is a viscous damper: the lags from 10 to 
   CHECK_THAT(implied_cps(150), WithinRel(425, 0.01));
   CHECK_THAT(implied_cps(110), WithinRel(598, 0.01));
   CHECK(implied_cps(150) > 2 * seed_cps);
+}
+
+// The readings the seed's words favour, tried (issue 15). (1) Figure 4's GF "just off zero"
+// taken literally, a Coulomb friction: the sliding friction GFM*N0 = 5,493 lbf exceeds the
+// 1,330 lbf drive, so the piston never leaves the rise however narrow and creeps on the damper
+// GFM*N0/VFR, whose lag tends to 90 degrees and gain to 0 as VFR shrinks: it does not respond.
+// (2) A friction sub-linear in velocity, GF = GFM*(|XPD|/VFR)^n: by the describing function
+// of F = a*|v|^n (fundamental a*C(n)*V^n, C(n) = 2*Gamma(1 + n/2)/(sqrt(pi)*Gamma(1.5 + n/2))),
+// tan(lag)*cos(lag)^(1 - n) = a*C(n)*F0^(n - 1)*(w/(K - WBB*w^2))^n, so the report's 17.5 and
+// 45 degrees give n = 0.38 and VFR = 180 in/s; it predicts 1000 cps in band (146 degrees) and
+// the ratio 4.2 % (below the mass bound). It is a fit, not a reading: GF would reach GFM only
+// at 180 in/s, and sit at a tenth of it at the piston's 0.13 in/s, the opposite of Figure 4's
+// "GFM just off zero"; and its infinite slope at rest costs CVODE 17 million steps in the
+// F-111 modulated dry stop at rtol 1e-4 (11,283 with the present rise). Not adopted.
+TEST_CASE("brake friction: Figure 4 as Coulomb holds the piston at ±100 psi; a sub-linear rise fits 10 and 100 cps", "[brake]") {
+  const double n0 = StaticNormalForce(), k = kCB1 + kCBR, f0 = kABP * 100;
+  SECTION("Coulomb: the rise a hundredth as wide, the piston creeps on the damper GFM*N0/VFR") {
+    const double vfr = kVFR / 100;
+    const Response r = BenchResponse(10, {"brake.VFR=" + std::to_string(vfr)}, kStiffTolerances);
+    const std::complex<double> h = DamperBrake(10, kGFM * n0 / vfr);
+    CHECK(r.xpd_amplitude < vfr);
+    CHECK_THAT(r.lag_deg, WithinAbs(-std::arg(h) * 180 / M_PI, 0.5));  // 88.2 degrees
+    CHECK_THAT(r.gain, WithinRel(std::abs(h), 0.02));
+    CHECK(r.gain < 0.05 * kABP * kCB1 / k * kTorquePerForce);  // 3 % of the static gain
+  }
+  SECTION("sub-linear: n and VFR from the report's 17.5 and 45 degrees by the describing function") {
+    auto g = [&](double cps) {
+      const double w = 2 * M_PI * cps;
+      return w / (k - kWBB * w * w);
+    };
+    auto lhs = [](double lag, double n) { return TanDeg(lag) * std::pow(std::cos(lag * M_PI / 180), 1 - n); };
+    double lo = 0.01, hi = 1.5;  // lhs(45)/lhs(17.5) - (g100/g10)^n falls with n
+    for (int i = 0; i < 60; ++i) {
+      const double n = 0.5 * (lo + hi);
+      (lhs(45, n) / lhs(17.5, n) > std::pow(g(100) / g(10), n) ? lo : hi) = n;
+    }
+    const double n = 0.5 * (lo + hi);
+    const double cn = 2 * std::tgamma(1 + n / 2) / (std::sqrt(M_PI) * std::tgamma(1.5 + n / 2));
+    const double a = lhs(17.5, n) / (cn * std::pow(f0, n - 1) * std::pow(g(10), n));
+    const double vfr = std::pow(kGFM * n0 / a, 1 / n);
+    INFO("n " << n << ", VFR " << vfr << " in/s");
+    CHECK_THAT(n, WithinAbs(0.38, 0.01));
+    CHECK(vfr > 10 * kVFS);  // GFM reached at ten times the present VFS: not "just off zero"
+    std::string brake = ReadInputFile(SourcePath("diagrams/brake.json"));
+    const std::string rise = "min(GFM*abs(XPD)/VFR, ";
+    REQUIRE(brake.find(rise) != std::string::npos);
+    brake.replace(brake.find(rise), rise.size(), "min(GFM*pow(abs(XPD)/VFR, " + std::to_string(n) + "), ");
+    const std::string path = WriteTemp("brake_sublinear.json", brake);
+    const std::vector<std::string> sets = {"brake.VFS=" + std::to_string(10 * vfr)};  // VFR = VFS/10
+    const Response r10 = BenchResponse(10, sets, kStiffTolerances, path),
+                   r100 = BenchResponse(100, sets, kStiffTolerances, path),
+                   r1000 = BenchResponse(1000, sets, kStiffTolerances, path);
+    INFO("lags " << r10.lag_deg << ", " << r100.lag_deg << ", " << r1000.lag_deg << " deg; 1000/10 cps amplitude "
+                 << r1000.gain / r10.gain);
+    // The describing function's identification holds in the simulation (within its neglect of
+    // N's oscillation and the harmonics).
+    CHECK_THAT(r10.lag_deg, WithinAbs(17.5, 1.5));
+    CHECK_THAT(r100.lag_deg, WithinAbs(45, 1.5));
+    // Its prediction at 1000 cps: in the report's lag band, the amplitude still under the
+    // single-mass bound K/(WBB*w^2 - K) = 4.6 %.
+    CHECK(r1000.lag_deg > 110.0);
+    CHECK(r1000.lag_deg < 150.0);
+    const double w1000 = 2 * M_PI * 1000;
+    CHECK(r1000.gain / (kABP * kCB1 / k * kTorquePerForce) < k / (kWBB * w1000 * w1000 - k));
+  }
 }
