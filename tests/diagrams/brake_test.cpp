@@ -275,7 +275,9 @@ TEST_CASE("brake torque response to sinusoidal pressure matches the linear singl
 // phase lag of torque behind pressure 15-20 degrees at 10 cps, 40-50 at 100 cps, 110-150 at
 // 1000 cps, and the 1000 cps amplitude about 20 % of the 10 cps one. Here ±100 psi about
 // 1000 psi, the wheel at 100 rad/s (cases/brake_bench.json), friction on. VFS was identified
-// from the 10 cps lag alone (diagrams/brake.json); the rest is predicted and compared.
+// from the 10 cps lag alone (diagrams/brake.json); the rest is predicted and compared. Why
+// 100 cps (76 degrees) and the 1000 cps amplitude (2.7 %) miss, and the readings of Figure 4
+// tried instead, are the two tests after this one.
 TEST_CASE("brake torque responds to ±100 psi at 10, 100 and 1000 cps, against the report's §II.4.A", "[brake]") {
   const Response r10 = BenchResponse(10, {}, kFrictionTolerances), r100 = BenchResponse(100, {}, kFrictionTolerances),
                  r1000 = BenchResponse(1000, {}, kFrictionTolerances);
@@ -408,7 +410,7 @@ TEST_CASE("brake friction at ±100 psi is a viscous damper: the lags from 10 to 
 // at 180 in/s, and sit at a tenth of it at the piston's 0.13 in/s, the opposite of Figure 4's
 // "GFM just off zero"; and its infinite slope at rest costs CVODE 17 million steps in the
 // F-111 modulated dry stop at rtol 1e-4 (11,283 with the present rise). Not adopted.
-TEST_CASE("brake friction: Figure 4 as Coulomb holds the piston at ±100 psi; a sub-linear rise fits 10 and 100 cps", "[brake]") {
+TEST_CASE("brake friction: Figure 4 as Coulomb holds the piston at ±100 psi, and a sub-linear rise fits 10 and 100 cps", "[brake]") {
   const double n0 = StaticNormalForce(), k = kCB1 + kCBR, f0 = kABP * 100;
   SECTION("Coulomb: the rise a hundredth as wide, the piston creeps on the damper GFM*N0/VFR") {
     const double vfr = kVFR / 100;
