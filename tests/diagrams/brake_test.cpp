@@ -93,6 +93,10 @@ TEST_CASE("brake equations at hand-computed points", "[brake][equations]") {
   // 1.2: XP = 0.2 in > SB1 = 0.11654 in: 6.2e5*(0.2 - 0.11654) + 4.7075*1 = 51749.1 lbf.
   CHECK_THAT(eval("1.2", {{"XP", 0.2}, {"XPD", 1.0}}), WithinRel(kCB1 * (0.2 - kSB1) + kDB1, 1e-12));
   CHECK(eval("1.2", {{"XP", 0.1}, {"XPD", 1.0}}) == 0.0);
+  // A contact only pushes: 1e-5 in into the stack (6.2 lbf of spring) while separating at
+  // 10 in/s (-47.1 lbf of damper) is no clamp force, where the sum would pull with -40.9 lbf.
+  CHECK(kCB1 * 1e-5 + kDB1 * -10.0 < 0.0);
+  CHECK(eval("1.2", {{"XP", kSB1 + 1e-5}, {"XPD", -10.0}}) == 0.0);
   CHECK_THAT(kDB1, WithinRel(4.71, 0.002));  // eq 1.15's value
   // 1.3: CB2 = 0 for a new brake.
   CHECK(eval("1.3", {{"XP", 0.2}, {"XPD", 1.0}}) == 0.0);
@@ -126,6 +130,9 @@ TEST_CASE("brake equations at hand-computed points", "[brake][equations]") {
   // 1.8: bottomed 0.001 in below SBB = 0: 6.2e5*0.001 = 620 lbf pushing back; 0 off the bottom.
   CHECK_THAT(eval("1.8", {{"XP", -0.001}, {"XPD", 0.0}}), WithinRel(620.0, 1e-12));
   CHECK(eval("1.8", {{"XP", 0.01}, {"XPD", 0.0}}) == 0.0);
+  // The housing only pushes: pistons leaving it at 1 in/s from 1e-6 in deep (0.62 lbf of
+  // spring, -4.71 lbf of damper) feel nothing.
+  CHECK(eval("1.8", {{"XP", -1e-6}, {"XPD", 1.0}}) == 0.0);
   // 1.12a: 500*13.3 - 1000 - 1500 + 10 = 4160 lbf.
   CHECK_THAT(eval("1.12a", {{"PB", 500.0}, {"FB", 1000.0}, {"FBR", 1500.0}, {"FBB", 10.0}}),
              WithinRel(4160.0, 1e-12));
