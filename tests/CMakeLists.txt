@@ -39,6 +39,7 @@ add_executable(skidflow_tests
   run/trim_metrics_test.cpp
   run/failure_messages_test.cpp
   run/crossing_time_test.cpp
+  run/mode_settling_test.cpp
   run/native_test.cpp
   run/linearize_test.cpp
   run/linear_response_test.cpp

@@ -7,6 +7,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_
 skidflow_layer(skidflow_run
   SOURCES
     simulation.cpp
+    mode_settling.cpp
     trim.cpp
     metrics.cpp
     native_evaluation.cpp

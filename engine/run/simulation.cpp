@@ -10,6 +10,7 @@
 #include "engine/core/error.h"
 #include "engine/expr/compile.h"
 #include "engine/model/jacobian_pattern.h"
+#include "engine/run/mode_settling.h"
 #include "engine/run/native_evaluation.h"
 #include "engine/run/recorded_units.h"
 #include "engine/run/run_limits.h"
@@ -260,7 +261,8 @@ RunResult Simulation::Run(RunState& state) {
   }
   state.initial = x;
   model_.Evaluate(state, t, x.data(), f.data());
-  if (model_.UpdateModes(state, t, x.data())) model_.Evaluate(state, t, x.data(), f.data());
+  ModeSettler modes(model_);
+  modes.Settle(state, t, x.data(), f.data());
   Check(state, t, x.data(), f.data());
   Record(t, state.y.data(), rec);
   if (metrics_) metrics_->Update(t, state.y.data());
@@ -346,10 +348,9 @@ RunResult Simulation::Run(RunState& state) {
     // that hold from it on (a step source shows its new value at its switching time).
     if (kept) std::copy(y1.begin(), y1.end(), state.y.begin());
     if (chatter.active()) modes_before.assign(state.modes.begin(), state.modes.end());
-    if (model_.UpdateModes(state, t, x.data())) {
+    if (modes.Settle(state, t, x.data(), f.data())) {
       ++result.mode_changes;
       if (chatter.active()) chatter.Note(t, modes_before, state.modes);
-      model_.Evaluate(state, t, x.data(), f.data());
       stepper->Restart();
       Check(state, t, x.data(), f.data());
     }
