@@ -7,6 +7,7 @@
 // and the split stops' convergence in the tolerance; the crosswind stop. Expected values are hand calculations, conservation laws, symmetry, or the
 // 3-degree system's run.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <tuple>
@@ -244,13 +245,78 @@ TEST_CASE("6-degree F-111 without antiskid on a symmetric dry runway stops as th
   INFO("6-degree " << six.at("DIST") << " ft, 3-degree " << three.at("DIST") << " ft; lateral " << six.at("YMAX") << " ft");
   // As the modulated stop above, by symmetry (the issue's 0.5 % and 1e-6): without a
   // controller nothing amplifies the solver's left/right differences, so the case's own
-  // tolerance shows it. Not asserted for the on-off controllers: their relays switch the two
-  // channels at instants that differ at the tolerance's scale, and their limit cycle is
-  // path-sensitive (issue 15's tolerance spread; the cases' check_tolerance), so a symmetric
-  // on-off stop has no single answer (measured, the electrical 2762 ft against the 3-degree
-  // 2291 ft, 1.8 ft off the centreline; the mechanical 3294 against 4025 ft, 4.0 ft off).
+  // tolerance shows it. Not asserted for the on-off controllers, whose stops have no single
+  // answer to 0.5 % even in 3 degrees (the tests below).
   CHECK_THAT(six.at("DIST"), WithinRel(three.at("DIST"), 5e-3));
   CHECK(six.at("YMAX") < 1e-6 * six.at("DIST"));
+}
+
+TEST_CASE("the on-off stops on a dry runway have no single answer to the symmetric criterion's 0.5 %, even in 3 degrees; the modulated stop has", "[f111_6dof][slow]") {
+  // The issue's symmetric criterion compares the 6-degree stop with the 3-degree one within
+  // 0.5 %. That needs the 3-degree stop itself to be resolved to better than 0.5 %: here it is
+  // run at the case's tolerance, at a tenth of it (--check-tolerance's second run) and with the
+  // pilot's pressure 1e-15 higher (2800 psi by 5 units in the last place, nothing physical).
+  // Measured (2026-12-15, issue 18): the on-off electrical stop 2325.2, 3027.8 and 2997.6 ft
+  // (35, 221, 209 skid cycles: a slow and a fast cycling, the perturbation choosing), the
+  // mechanical 5380.1, 3005.1 and 2640.6 ft; the tolerance sweep 1e-5 to 1e-8 spreads them
+  // over 2325-3172 and 3005-5380 ft. The modulated stop keeps 1926.29 ft in all three (and
+  // 1926.28-1926.30 over the sweep). So the criterion is below the on-off problems' own
+  // resolution by a factor of 60 or more, and it holds where the problem resolves it.
+  for (const std::string variant : {"on_off_electrical", "on_off_mechanical", "modulated"}) {
+    const double a = MetricsOf6dof("f111_3dof/" + variant, {}).at("DIST");
+    const double b = MetricsOf6dof("f111_3dof/" + variant, {}, 0.1).at("DIST");
+    const double c = MetricsOf6dof("f111_3dof/" + variant, {"pilot.PCP=2800.000000000003"}).at("DIST");
+    const double spread = (std::max({a, b, c}) - std::min({a, b, c})) / std::min({a, b, c});
+    INFO(variant << ": " << a << " ft, " << b << " ft at a tenth of the tolerance, " << c << " ft with the pilot's pressure 1e-15 higher");
+    if (variant == "modulated") CHECK(spread < 5e-4);  // a tenth of the criterion: resolved
+    else CHECK(spread > 5e-3);                           // beyond the criterion: unresolved
+  }
+}
+
+TEST_CASE("6-degree F-111 on a symmetric dry runway: on-off cycling amplifies a rounding-level difference between the channels, modulated control does not", "[f111_6dof][slow]") {
+  // The mirrored model evaluates to mirrored bits (the derivative at the trimmed state made
+  // exactly mirrored and scaled by 1.0001 is mirrored exactly, checked 2026-12-15), but the
+  // implicit solver's linear algebra (small_lu and klu alike) does not:
+  // from an exactly mirrored start its first Newton step leaves a roll rate of 7e-81 rad/s,
+  // and the trim's own Levenberg-Marquardt solve a roll of 9e-18 rad. What the test shows is
+  // what the cycling makes of such a difference: the left and right wheel speeds' relative
+  // difference |WWL - WWR|/WWL. Measured over the whole stop (t_end 60 s), it passes 1e-10 at
+  // the first release (0.66 s), 1e-8 at 1.9 s (electrical; 1.6 s mechanical), 1e-6 at 3.1
+  // (2.7) s, 1e-4 at 4.5 (3.9) s and 1e-2 at 5.7 (4.6) s: two decades every 1.1-1.2 s, a
+  // growth rate of about 4/s, until the channels cycle apart (over the stop the mechanical's
+  // release 76 and 62 times, 3.1 ft off the centreline; the electrical's 26 times each, 0.006
+  // ft off). In the run to 6 s here (the end time sets CVODE's first step after each switch,
+  // so the path differs) it is at most 7.4e-8 (6.7e-8 mechanical) in 0.7-1.5 s and 2.0e-3
+  // (0.37) in 5-6 s. A single channel amplifies likewise (the 3-degree electrical stop and the
+  // same stop with the pilot's pressure 1e-15 higher: 1e-4 apart at 2.9 s, 1e-2 at 5.3 s), so
+  // the growth is the on-off cycling's own sensitivity, with the airframe's yaw and roll
+  // coupling the two channels. Under modulated control the difference stays below 1e-4 until
+  // the wheels lock below 20 kt (15.4 s): here at most 1.3e-6 in 0.7-6 s. Asserted with
+  // margins of 28 or more (growth by 1e3, at least 1e-4 late) and 77 on the modulated bound.
+  // The largest |WWL - WWR|/WWL in each window [from, to) of one run to 6 s.
+  auto differences = [](const std::string& variant, const std::vector<std::pair<double, double>>& windows) {
+    Case c = LoadCase(SourcePath("cases/f111_6dof/" + variant + ".json"));
+    c.run.t_end = 6.0;
+    c.record.signals = {"WWL", "WWR"};
+    c.record.interval = 0.001;
+    Model model = Link(c, LinkOptions{});
+    const RunResult r = Simulation(model, c.run, c.record).Run();
+    std::vector<double> largest(windows.size(), 0.0);
+    for (const std::vector<double>& row : r.recording.rows)
+      for (std::size_t k = 0; k < windows.size(); ++k)
+        if (row[0] >= windows[k].first && row[0] < windows[k].second)
+          largest[k] = std::max(largest[k], std::abs(row[1] - row[2]) / std::max(std::abs(row[1]), 1.0));
+    return largest;
+  };
+  for (const std::string variant : {"on_off_electrical", "on_off_mechanical"}) {
+    const std::vector<double> d = differences(variant, {{0.7, 1.5}, {5.0, 6.0}});
+    INFO(variant << ": |WWL - WWR|/WWL up to " << d[0] << " in 0.7-1.5 s, " << d[1] << " in 5-6 s");
+    CHECK(d[1] > 1e3 * d[0]);
+    CHECK(d[1] > 1e-4);
+  }
+  const double modulated = differences("modulated", {{0.7, 6.0}})[0];
+  INFO("modulated: |WWL - WWR|/WWL up to " << modulated << " in 0.7-6 s");
+  CHECK(modulated < 1e-4);
 }
 
 TEST_CASE("6-degree F-111 on split friction, modulated and without antiskid: the stopping distance is converged in the tolerance and energy closes", "[f111_6dof][slow]") {
@@ -262,9 +328,12 @@ TEST_CASE("6-degree F-111 on split friction, modulated and without antiskid: the
                  << m.at("PSIMAX") << " and " << tight.at("PSIMAX") << " deg; energy residual " << m.at("CLOSE") << " %");
     // Convergence study (the issue's 0.1 %): a tenth of rtol and atol moves the distance by
     // less. (The heading change moves 0.12 % without antiskid, where the locked wet tire slides:
-    // a distance criterion, so not asserted.)
+    // a distance criterion, so not asserted. Under modulated control the largest heading comes
+    // in the last second, below 1 kt (20.8 s), where the airplane pivots on its sliding tires:
+    // measured over rtol 1e-6 to 5e-9, 1.1479-1.1483 deg except 1.1409 at the case's 5e-7,
+    // since its solenoid cascades switch at one instant (engine/run/mode_settling.h), so 1 %.)
     CHECK_THAT(tight.at("DIST"), WithinRel(m.at("DIST"), 1e-3));
-    if (variant == "modulated") CHECK_THAT(tight.at("PSIMAX"), WithinRel(m.at("PSIMAX"), 1e-3));
+    if (variant == "modulated") CHECK_THAT(tight.at("PSIMAX"), WithinRel(m.at("PSIMAX"), 1e-2));
     // Conservation of energy, the side forces' work included (cases/metrics/f111_6dof.json CLOSE).
     CHECK(std::abs(m.at("CLOSE")) < 1.0);
   }
