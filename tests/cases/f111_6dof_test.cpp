@@ -251,7 +251,7 @@ TEST_CASE("6-degree F-111 without antiskid on a symmetric dry runway stops as th
   CHECK(six.at("YMAX") < 1e-6 * six.at("DIST"));
 }
 
-TEST_CASE("the on-off stops on a dry runway have no single answer to the symmetric criterion's 0.5 %, even in 3 degrees; the modulated stop has", "[f111_6dof][slow]") {
+TEST_CASE("the on-off stops on a dry runway have no single answer to the symmetric criterion's 0.5 %, even in 3 degrees, and the modulated stop has", "[f111_6dof][slow]") {
   // The issue's symmetric criterion compares the 6-degree stop with the 3-degree one within
   // 0.5 %. That needs the 3-degree stop itself to be resolved to better than 0.5 %: here it is
   // run at the case's tolerance, at a tenth of it (--check-tolerance's second run) and with the
