@@ -241,6 +241,34 @@ TEST_CASE("3-degree F-111 on-off stops on dry end, the gear walk notched out of 
   CHECK(longest <= 0.5);
 }
 
+// Issues 18 and 16: the on-off electrical controller cycles on dry in the 3-degree system, though
+// not in the flywheel system. Its first release is a true skid, not a trip on a structural mode.
+// Braking pitches load onto the nose and lowers the main tire's peak friction torque
+// MUPK*FNM*RUR under the brake's full-pressure torque TBT; once the torque exceeds it, the wheel
+// must decelerate (IW*dWW/dt = TTW - TBT, wheel_flywheel.json). The friction therefore passes its
+// peak (MU/MUPK = 1 on the curve runway_flywheel.json 9.6) and falls on the far side before the
+// release is commanded.
+TEST_CASE("3-degree F-111 on-off electrical dry: the first release follows a true skid, the brake's torque over the tire's peak",
+          "[f111_3dof][slow]") {
+  RunResult r = RunCase("f111_3dof/on_off_electrical", {}, 1.5, {"VF", "REL", "MU", "MUPK", "FNM", "RUR", "TBT"});
+  const std::vector<double> t = Column(r, "t"), rel = Column(r, "REL"), mu = Column(r, "MU"), mupk = Column(r, "MUPK"),
+                            fnm = Column(r, "FNM"), rur = Column(r, "RUR"), tbt = Column(r, "TBT");
+  std::size_t first = 0;
+  while (first < t.size() && rel[first] < 0.5) ++first;
+  REQUIRE(first < t.size());
+  double peak_seen = 0, least_margin = INFINITY;
+  for (std::size_t i = 0; i < first; ++i) {
+    peak_seen = std::max(peak_seen, mu[i] / mupk[i]);
+    least_margin = std::min(least_margin, mupk[i] * fnm[i] * rur[i] - tbt[i]);
+  }
+  const double at_release = mu[first] / mupk[first];
+  INFO("first release at " << t[first] << " s; friction " << at_release << " of the peak, at most " << peak_seen
+                           << " before; least peak friction torque less brake torque " << least_margin << " lbf*in");
+  CHECK(least_margin < 0);      // the brake can skid the tire
+  CHECK(peak_seen > 0.98);      // the friction reached its peak
+  CHECK(at_release < 0.95);     // and has fallen on the far side of it
+}
+
 namespace {
 
 // Half the peak-to-peak of the gear walk XGM over [from, to) s.
