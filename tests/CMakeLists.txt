@@ -32,6 +32,7 @@ add_executable(skidflow_tests
   spec/case_test.cpp
   spec/run_options_test.cpp
   spec/loader_test.cpp
+  spec/loader_cache_test.cpp
   spec/composite_test.cpp
   spec/parameter_choices_test.cpp
   spec/set_argument_test.cpp

@@ -9,4 +9,5 @@ skidflow_layer(skidflow_spec
     case_inheritance.cpp
     composite.cpp
     loader.cpp
+    loader_cache.cpp
   DEPENDS skidflow_expr skidflow_solvers)

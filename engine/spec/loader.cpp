@@ -9,6 +9,7 @@
 #include "engine/core/fingerprint.h"
 #include "engine/spec/case_inheritance.h"
 #include "engine/spec/composite.h"
+#include "engine/spec/loader_cache.h"
 
 namespace skidflow {
 
@@ -27,7 +28,7 @@ Json WithUnit(const Json& value, const Unit& unit) {
 
 class Loader {
  public:
-  explicit Loader(Diagnostics& d) : d_(d) {}
+  Loader(Diagnostics& d, LoaderCache* cache) : d_(d), cache_(cache) {}
 
   // Reads `path` once; a problem with the file as a whole is reported at `referrer`.
   const Json* Read(const std::string& path, const Location& referrer) {
@@ -36,8 +37,14 @@ class Loader {
       File file;
       try {
         const std::string text = ReadInputFile(path);  // LoadJsonFile, keeping the text's hash
-        file.hash = Fingerprint(text);
-        file.json = ParseJsonText(text, path);
+        if (cache_ != nullptr) {
+          file.cached = &cache_->Get(path, text);
+          file.hash = file.cached->hash;
+          file.json = file.cached->json;
+        } else {
+          file.hash = Fingerprint(text);
+          file.json = std::make_shared<const Json>(ParseJsonText(text, path));
+        }
       } catch (const InputError& e) {
         file.problems = e.problems();
       }
@@ -61,7 +68,7 @@ class Loader {
     const Json* json = Read(m.diagram_path, file_referrer);
     if (json == nullptr) return;
     if (!IsCompositeJson(*json)) {
-      m.diagram = DiagramOf(m.diagram_path, *json);
+      m.diagram = DiagramOf(m.diagram_path);
       if (m.diagram) out.push_back(std::move(m));
       return;
     }
@@ -89,22 +96,31 @@ class Loader {
 
  private:
   struct File {
-    std::optional<Json> json;
+    std::shared_ptr<const Json> json;
     std::string hash;
+    LoaderCache::File* cached = nullptr;  // the cache's copy of this file, if a cache is used
     std::vector<Problem> problems;
     bool reported = false;
   };
 
-  std::shared_ptr<const Diagram> DiagramOf(const std::string& path, const Json& json) {
+  // The diagram of file `path`, read already (Read), parsed once per load, or once while its
+  // text is unchanged if a cache is used.
+  std::shared_ptr<const Diagram> DiagramOf(const std::string& path) {
     auto it = diagrams_.find(path);
     if (it != diagrams_.end()) return it->second;
-    std::shared_ptr<const Diagram> diagram;
-    try {
-      diagram = std::make_shared<const Diagram>(ParseDiagram(json, path));
-    } catch (const InputError& e) {
-      for (const Problem& p : e.problems()) d_.Add(p.where, p.message);
+    const File& file = files_.at(path);
+    LoaderCache::File parsed;
+    LoaderCache::File& made = file.cached != nullptr ? *file.cached : parsed;
+    if (!made.diagram_parsed) {
+      try {
+        made.diagram = std::make_shared<const Diagram>(ParseDiagram(*file.json, path));
+      } catch (const InputError& e) {
+        made.diagram_problems = e.problems();
+      }
+      made.diagram_parsed = true;
     }
-    return diagrams_[path] = diagram;
+    for (const Problem& p : made.diagram_problems) d_.Add(p.where, p.message);
+    return diagrams_[path] = made.diagram;
   }
 
   const Composite* CompositeOf(const std::string& path, const Json& json) {
@@ -122,7 +138,7 @@ class Loader {
   const Diagram* InterfaceOf(const std::string& path, const Location& referrer) {
     const Json* json = Read(path, referrer);
     if (json == nullptr) return nullptr;
-    if (!IsCompositeJson(*json)) return DiagramOf(path, *json).get();
+    if (!IsCompositeJson(*json)) return DiagramOf(path).get();
     const Composite* c = CompositeOf(path, *json);
     return c ? &c->header : nullptr;
   }
@@ -211,6 +227,7 @@ class Loader {
   }
 
   Diagnostics& d_;
+  LoaderCache* cache_;
   std::map<std::string, File> files_;
   std::map<std::string, std::shared_ptr<const Diagram>> diagrams_;
   std::map<std::string, std::optional<Composite>> composites_;
@@ -237,9 +254,9 @@ void Relocate(Case& c, const SourcedJson& source) {
 
 }  // namespace
 
-Case LoadCase(const std::string& path) {
+Case LoadCase(const std::string& path, LoaderCache* cache) {
   Diagnostics d;
-  Loader loader(d);
+  Loader loader(d, cache);
   SourcedJson source = ReadCaseJson(
       path, [&](const std::string& file, const Location& referrer) { return loader.Read(file, referrer); }, d);
   if (source.json.is_null()) d.ThrowIfAny();  // a file could not be read; else go on, to report all
@@ -261,9 +278,9 @@ Case LoadCase(const std::string& path) {
   return c;
 }
 
-Case SingleDiagramCase(const std::string& diagram_path) {
+Case SingleDiagramCase(const std::string& diagram_path, LoaderCache* cache) {
   Diagnostics d;
-  Loader loader(d);
+  Loader loader(d, cache);
   Case c;
   c.path = diagram_path;
   c.name = "diagram";

@@ -12,9 +12,12 @@
 
 namespace skidflow {
 
-Case LoadCase(const std::string& path);
+class LoaderCache;
+
+// `cache`, if given, keeps what is parsed for the next loads (engine/spec/loader_cache.h).
+Case LoadCase(const std::string& path, LoaderCache* cache = nullptr);
 
 // A case of one diagram or composite, for running or drawing it alone (instance name "").
-Case SingleDiagramCase(const std::string& diagram_path);
+Case SingleDiagramCase(const std::string& diagram_path, LoaderCache* cache = nullptr);
 
 }  // namespace skidflow

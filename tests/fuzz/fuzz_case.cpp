@@ -18,6 +18,7 @@
 #include "engine/spec/case.h"
 #include "engine/spec/diagram.h"
 #include "engine/spec/loader.h"
+#include "engine/spec/loader_cache.h"
 
 using namespace skidflow;
 
@@ -56,13 +57,23 @@ std::string InputPath() {
 
 }  // namespace
 
+// The input is parsed first, and written for the loader only if it is JSON (most mutations
+// are not); the loader then reads it and every file it names through one cache kept for the
+// whole run, so that the repository's diagrams are parsed once, not once per input, and the
+// input itself once (the cache takes this parse of it).
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::string path = InputPath();
-  std::ofstream(path, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data),
-                                                                 static_cast<std::streamsize>(size));
+  static LoaderCache cache;
   try {
-    Json json = ParseJsonText(std::string(reinterpret_cast<const char*>(data), size), path);
-    Case c = IsDiagramJson(json) ? SingleDiagramCase(path) : LoadCase(path);
+    const std::string text(reinterpret_cast<const char*>(data), size);
+    Json json = ParseJsonText(text, path);
+    std::ofstream(path, std::ios::binary | std::ios::trunc).write(text.data(), static_cast<std::streamsize>(size));
+    const bool diagram = IsDiagramJson(json);
+    cache.Keep(path, text, std::move(json));
+    struct Drop {
+      ~Drop() { cache.Forget(path); }
+    } drop_the_input_after_loading;
+    Case c = diagram ? SingleDiagramCase(path, &cache) : LoadCase(path, &cache);
     RunBriefly(c);
   } catch (const InputError&) {
   } catch (const SimulationError&) {
