@@ -5,10 +5,21 @@
 # execution count; exits non-zero on a finding, which libFuzzer saves as
 # build-san/findings/<target>/crash-*.
 #   tools/fuzz.sh [SECONDS] [TARGET...]     TARGET: json, expression, case (default: all)
+#   tools/fuzz.sh --runs N [TARGET...]      the long run: N executions each instead of a time
 # Needs Debian's clang and libclang-rt-14-dev (apt-get install -y clang libclang-rt-14-dev).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-seconds=${1:-60}
+limit=(-max_total_time="${1:-60}")
+what="in ${1:-60} s"
+if [ "${1:-}" = --runs ]; then
+  if ! [[ "${2:-}" =~ ^[1-9][0-9]*$ ]]; then
+    echo "tools/fuzz.sh: --runs '${2:-}': the number of executions must be a positive integer" >&2
+    exit 2
+  fi
+  limit=(-runs="$2")
+  what="of $2 asked"
+  shift
+fi
 shift || true
 targets=("$@")
 [ ${#targets[@]} -eq 0 ] && targets=(json expression case)
@@ -45,12 +56,12 @@ for t in "${targets[@]}"; do
   mkdir -p "build-san/corpus/$t" "build-san/findings/$t"
   log=build-san/fuzz_$t.log
   # -timeout: an input taking 10 s is a hang, itself a finding; -rss_limit_mb likewise for memory.
-  if ! "build-san/tests/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+  if ! "build-san/tests/fuzz/fuzz_$t" "${limit[@]}" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
         -artifact_prefix="build-san/findings/$t/" "build-san/corpus/$t" "$seed" >"$log" 2>&1; then
     status=1
     echo "fuzz_$t: FINDING, see $log and build-san/findings/$t/"
   fi
   runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
-  echo "fuzz_$t: $runs executions in $seconds s"
+  echo "fuzz_$t: $runs executions $what"
 done
 exit $status

@@ -2,6 +2,7 @@
 // unchanged, and a load through it returning and reporting what a load without it does.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <filesystem>
 
 #include "engine/core/error.h"
@@ -76,8 +77,9 @@ TEST_CASE("a file changed between two loads through the cache is parsed anew", "
   CHECK(after.modules[1].diagram != before.modules[1].diagram);
   CHECK(after.file_hashes.at(folder + "/wheel.json") != before.file_hashes.at(folder + "/wheel.json"));
   CHECK(after.file_hashes == LoadCase(path).file_hashes);
-  // W = TQ/K with the new K: 8/2.
-  CHECK_THAT(FinalWL(after), WithinRel(8.0 / 2, 1e-8));
+  // I W' = T - K W from rest: W(t) = TQ/K (1 - exp(-K t/I)), with the new K = 2 (I = 2,
+  // TQ = 8) at t = 10 s: 4 (1 - exp(-10)).
+  CHECK_THAT(FinalWL(after), WithinRel(8.0 / 2 * (1 - std::exp(-10.0)), 1e-8));
 }
 
 TEST_CASE("through the cache, a file gone is reported at the pointer that names it, and a bad diagram at every load",
@@ -89,13 +91,14 @@ TEST_CASE("through the cache, a file gone is reported at the pointer that names 
   std::filesystem::remove(folder + "/wheel.json");
   CHECK_THAT(LoadErrorOf(path, &cache),
              Contains(folder + "/case.json: /modules/1/diagram: " + folder + "/wheel.json: cannot open the file: no such file"));
-  // A block of an unknown type: the diagram's problem, from its parse kept in the cache, is
+  // A parameter's range misspelt: the diagram's problem, from its parse kept in the cache, is
   // reported by the second load as by the first.
   std::string bad = kWheelDiagram;
-  bad.replace(bad.find("\"integrator\""), 12, "\"integrater\"");
+  const std::string k4 = R"("K": {"value": 4,)";
+  bad.replace(bad.find(k4), k4.size(), R"("K": {"value": 4, "range": "positiv",)");
   WriteFile(folder, "wheel.json", bad);
   const std::string first = LoadErrorOf(path, &cache);
-  CHECK_THAT(first, Contains("integrater"));
+  CHECK_THAT(first, Contains(folder + "/wheel.json: /parameters/K/range: expected \"positive\" or \"non-negative\", got \"positiv\""));
   CHECK(LoadErrorOf(path, &cache) == first);
   CHECK(LoadErrorOf(path, nullptr) == first);
 }
