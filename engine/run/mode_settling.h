@@ -9,6 +9,9 @@
 
 namespace skidflow {
 
+// Whether block `b`'s modes differ between the two mode arrays of a model.
+bool ModesDiffer(const Block& b, const std::vector<double>& before, const std::vector<double>& after);
+
 class ModeSettler {
  public:
   explicit ModeSettler(const Model& model);
@@ -23,6 +26,8 @@ class ModeSettler {
   // switch back (a comparator whose input sits on its threshold) does so at a later step, as
   // before, and the passes end, each switching at least one more block.
   bool Settle(RunState& state, double t, double* x, double* f);
+  // The modes as the last Settle found them, before anything switched.
+  const std::vector<double>& before() const { return before_; }
 
  private:
   const Model& model_;

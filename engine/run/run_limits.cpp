@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "engine/core/error.h"
+#include "engine/run/mode_settling.h"
 
 namespace skidflow {
 
@@ -59,14 +60,8 @@ ChatterGuard::ChatterGuard(const Model& model, double max_rate) : max_rate_(max_
 
 void ChatterGuard::Note(double t, const std::vector<double>& before, const std::vector<double>& after) {
   std::vector<int> switched;
-  for (std::size_t k = 0; k < blocks_.size(); ++k) {
-    const int first = blocks_[k]->mode_index(), count = blocks_[k]->num_modes();
-    for (int i = first; i < first + count; ++i)
-      if (!(before[static_cast<std::size_t>(i)] == after[static_cast<std::size_t>(i)])) {
-        switched.push_back(static_cast<int>(k));
-        break;
-      }
-  }
+  for (std::size_t k = 0; k < blocks_.size(); ++k)
+    if (ModesDiffer(*blocks_[k], before, after)) switched.push_back(static_cast<int>(k));
   window_.emplace_back(t, std::move(switched));
   while (!window_.empty() && window_.front().first < t - kChatterWindow) window_.pop_front();
   const long changes = static_cast<long>(window_.size());

@@ -269,7 +269,6 @@ RunResult Simulation::Run(RunState& state) {
   const double interval = record_.interval;
   long next_record = 1;
   ChatterGuard chatter(model_, max_mode_rate_);
-  std::vector<double> modes_before;  // for the chatter guard: the modes before a switch
   RunProgress progress{t, run_.t_start, run_.t_end, 0.0, 0, 0};
   auto watch = [&](bool finished) {  // the monitor, if any: false ends the run
     if (monitor_ == nullptr) return true;
@@ -347,10 +346,9 @@ RunResult Simulation::Run(RunState& state) {
     // Modes switch before the step's end is recorded, so a recorded instant shows the values
     // that hold from it on (a step source shows its new value at its switching time).
     if (kept) std::copy(y1.begin(), y1.end(), state.y.begin());
-    if (chatter.active()) modes_before.assign(state.modes.begin(), state.modes.end());
     if (modes.Settle(state, t, x.data(), f.data())) {
       ++result.mode_changes;
-      if (chatter.active()) chatter.Note(t, modes_before, state.modes);
+      if (chatter.active()) chatter.Note(t, modes.before(), state.modes);
       stepper->Restart();
       Check(state, t, x.data(), f.data());
     }

@@ -507,6 +507,8 @@ TEST_CASE("F-111 flywheel antiskid, flooded: no brake is held on the hydroplanin
     CHECK(vf[last.end] < v_spin);
     CHECK(hand > 3.0);  // the hand value at this deceleration and load, 3.55 s
     CHECK(hand < 4.0);
+    // The hand value is an upper bound (above); the lower bound is a margin for the friction's
+    // rise with falling slip velocity that it leaves out, not a calculation.
     CHECK(measured > 0.7 * hand);
     CHECK(measured <= hand);
   }
