@@ -46,36 +46,34 @@ def read_csv(path):
     return cols
 
 
-def longest_lock(c):
-    """The longest time with slip above LOCK_SLIP while the ground speed is above LOCK_CHECK_KT, s."""
-    best = 0.0
-    start = None
-    for t, sr, vf in zip(c["t"], c["SR"], c["VF"]):
+def lock_spans(c):
+    """Each lock (slip above LOCK_SLIP while the ground speed is above LOCK_CHECK_KT) as the index
+    of its first sample and of the first sample after it (len of the run if it lasts to the end)."""
+    spans, start = [], None
+    for i, (sr, vf) in enumerate(zip(c["SR"], c["VF"])):
         locked = sr > LOCK_SLIP and vf > LOCK_CHECK_KT * KT
         if locked and start is None:
-            start = t
+            start = i
         if not locked and start is not None:
-            best = max(best, t - start)
+            spans.append((start, i))
             start = None
     if start is not None:
-        best = max(best, c["t"][-1] - start)
-    return best
+        spans.append((start, len(c["t"])))
+    return spans
+
+
+def longest_lock(c):
+    """The longest lock, s (to the first sample after it, or the run's end)."""
+    t = c["t"]
+    return max((t[min(end, len(t) - 1)] - t[start] for start, end in lock_spans(c)), default=0.0)
 
 
 def held_brake(c):
-    """The largest brake torque, lbf*in, once a lock (as longest_lock's, longer than 0.5 s) is 0.5 s old: the
-    antiskid must not hold a brake on a locked wheel (issue 16; on flooded the lock is hydroplaning, which
-    the released wheel cannot overcome above the spin-up speed)."""
-    held = 0.0
-    start = None
-    for t, sr, vf, tbt in zip(c["t"], c["SR"], c["VF"], c["TBT"]):
-        if sr > LOCK_SLIP and vf > LOCK_CHECK_KT * KT:
-            start = t if start is None else start
-            if t > start + 0.5:
-                held = max(held, tbt)
-        else:
-            start = None
-    return held
+    """The largest brake torque, lbf*in, once a lock is 0.5 s old: the antiskid must not hold a
+    brake on a locked wheel (issue 16; on flooded the lock is hydroplaning, which the released
+    wheel cannot overcome above the spin-up speed)."""
+    t, tbt = c["t"], c["TBT"]
+    return max([0.0] + [tbt[i] for start, end in lock_spans(c) for i in range(start, end) if t[i] > t[start] + 0.5])
 
 
 def run(runner, controller, surface, out_csv, out_summary, extra=()):
